@@ -1,0 +1,18 @@
+"""File formats on plain numpy arrays: Triangle's .node/.ele/.neigh/.edge, point lists, SVG.
+
+This layer sits above the construction layers and below the public objects: it imports numpy
+only and works on ``points`` (float64, (n, 2)), ``triangles`` (int32, (m, 3)) and the like.
+Every malformed file raises :class:`FormatError` (a ``ValueError``) whose message names the file
+and the line at fault.
+"""
+
+from ._source import FormatError
+from .triangle import (EdgeData, EleData, NeighData, NodeData, read_edge, read_ele, read_neigh,
+                       read_node, write_edge, write_ele, write_neigh, write_node)
+
+__all__ = [
+    "FormatError",
+    "NodeData", "EleData", "NeighData", "EdgeData",
+    "read_node", "write_node", "read_ele", "write_ele",
+    "read_neigh", "write_neigh", "read_edge", "write_edge",
+]

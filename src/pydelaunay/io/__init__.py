@@ -7,6 +7,8 @@ and the line at fault.
 """
 
 from ._source import FormatError
+from .points import read_points
+from .svg import svg_string, write_svg
 from .triangle import (EdgeData, EleData, NeighData, NodeData, read_edge, read_ele, read_neigh,
                        read_node, write_edge, write_ele, write_neigh, write_node)
 
@@ -15,4 +17,6 @@ __all__ = [
     "NodeData", "EleData", "NeighData", "EdgeData",
     "read_node", "write_node", "read_ele", "write_ele",
     "read_neigh", "write_neigh", "read_edge", "write_edge",
+    "read_points",
+    "svg_string", "write_svg",
 ]

@@ -134,6 +134,11 @@ def first_content_line(text: str) -> tuple[list[str], int, int]:
     return [], max(line_no, 1), size
 
 
+def is_number(token: str) -> bool:
+    """Whether `token` is a decimal number (or nan/inf) in the grammar the readers accept."""
+    return _FLOAT_RE.fullmatch(token) is not None
+
+
 def parse_int(token: str, what: str, name: str, line: int) -> int:
     """Parse an integer literal or raise a :class:`FormatError` naming `what`."""
     if _INT_RE.fullmatch(token) is None:

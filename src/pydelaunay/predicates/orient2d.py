@@ -1,0 +1,151 @@
+"""orient2d: the sign of det[[ax-cx, ay-cy], [bx-cx, by-cy]], positive for a, b, c counter-clockwise.
+
+Shewchuk (1997), section 4: a floating-point filter (stage A), then exact evaluation with
+expansion arithmetic; beyond the range where that is exact (``_scaling.py``), exact big integers.
+Only the sign of a returned value is meaningful (its magnitude is at most a rough estimate).
+"""
+import math
+
+import numpy as np
+from numba import njit
+
+from . import _bignum as bn
+from ._arith import (diff_expansion, expansion_negate, expansion_product, expansion_sum,
+                     expansion_top, two_product, two_sum)
+from ._scaling import (ALL_ZERO, BIGNUM, G_MIN_2, M_MAX_2, NOT_FINITE, RESCALE,
+                       choose_scale)
+
+_EPS = 2.0 ** -53
+ERRBOUND_A = (3.0 + 16.0 * _EPS) * _EPS
+# Stage A's bound assumes every product has relative error <= eps.  Nonzero differences of at
+# least 2^-480 make every product >= 2^-960 and the bound itself a normal number, so no
+# underflow can hide an error; overflow shows up as inf/NaN in the bound and fails the test.
+TINY_A = 2.0 ** -480
+
+
+@njit(cache=True)
+def orient2d_fast(ax, ay, bx, by, cx, cy):
+    """Plain double evaluation: fast, not robust."""
+    return (ax - cx) * (by - cy) - (ay - cy) * (bx - cx)
+
+
+@njit(cache=True)
+def _tiny(t, tiny):
+    """True for a nonzero t whose products could underflow."""
+    return t != 0.0 and abs(t) < tiny
+
+
+@njit(cache=True)
+def orient2d_filtered(ax, ay, bx, by, cx, cy):
+    """The double determinant if its sign is certified by the error bound, else NaN."""
+    acx = ax - cx
+    bcx = bx - cx
+    acy = ay - cy
+    bcy = by - cy
+    detleft = acx * bcy
+    detright = acy * bcx
+    det = detleft - detright
+    errbound = ERRBOUND_A * (abs(detleft) + abs(detright))
+    if det > errbound or -det > errbound:
+        if not (_tiny(acx, TINY_A) or _tiny(bcx, TINY_A) or _tiny(acy, TINY_A)
+                or _tiny(bcy, TINY_A)):
+            return det
+    return math.nan
+
+
+@njit(cache=True)
+def _exact_differences(acx, bcx, acy, bcy):
+    """Exact sign of acx*bcy - acy*bcx for doubles (the differences, when they were exact)."""
+    p, pe = two_product(acx, bcy)
+    q, qe = two_product(acy, bcx)
+    # (pe + p) - (qe + q) by two grow-expansion steps: |h0| < |h1| < |h2| < |h3| ignoring zeros.
+    s, h0 = two_sum(pe, -qe)
+    h2, h1 = two_sum(p, s)
+    s, h1 = two_sum(h1, -q)
+    h3, h2 = two_sum(h2, s)
+    if h3 != 0.0:
+        return h3
+    if h2 != 0.0:
+        return h2
+    if h1 != 0.0:
+        return h1
+    return h0
+
+
+@njit(cache=True)
+def _expansion(ax, ay, bx, by, cx, cy):
+    """Exact sign by expansion arithmetic; inputs must lie in the degree-2 safe range."""
+    acx, acx_t = two_sum(ax, -cx)
+    bcx, bcx_t = two_sum(bx, -cx)
+    acy, acy_t = two_sum(ay, -cy)
+    bcy, bcy_t = two_sum(by, -cy)
+    if acx_t == 0.0 and bcx_t == 0.0 and acy_t == 0.0 and bcy_t == 0.0:
+        # Intermediate stage: the rounded differences are exact, no arrays needed.
+        return _exact_differences(acx, bcx, acy, bcy)
+    w = np.empty(48)
+    acx = w[0:2]
+    bcx = w[2:4]
+    acy = w[4:6]
+    bcy = w[6:8]
+    n_acx = diff_expansion(ax, cx, acx)
+    n_bcx = diff_expansion(bx, cx, bcx)
+    n_acy = diff_expansion(ay, cy, acy)
+    n_bcy = diff_expansion(by, cy, bcy)
+    left = w[8:16]
+    right = w[16:24]
+    t1 = w[24:28]
+    t2 = w[28:36]
+    nl = expansion_product(acx, n_acx, bcy, n_bcy, left, t1, t2)
+    nr = expansion_product(acy, n_acy, bcx, n_bcx, right, t1, t2)
+    expansion_negate(right, nr)
+    det = w[36:48]
+    n = expansion_sum(left, nl, right, nr, det)
+    return expansion_top(det, n)
+
+
+@njit(cache=True)
+def _bignum(ax, ay, bx, by, cx, cy):
+    """Exact sign with big integers: always decides, slowly."""
+    r = bn.bignum_rows(12)
+    bn.load_coordinates((ax, ay, bx, by, cx, cy), r)
+    bn.sub(r[6], r[0], r[4])      # acx
+    bn.sub(r[7], r[2], r[4])      # bcx
+    bn.sub(r[8], r[1], r[5])      # acy
+    bn.sub(r[9], r[3], r[5])      # bcy
+    bn.mul(r[10], r[6], r[9])
+    bn.mul(r[11], r[8], r[7])
+    bn.sub(r[10], r[10], r[11])
+    return float(bn.sign(r[10]))
+
+
+@njit(cache=True)
+def orient2d_exact(ax, ay, bx, by, cx, cy):
+    """Exact sign for every finite input; no filter needed in front.  NaN for inf/NaN input."""
+    status, k = choose_scale((ax, ay, bx, by, cx, cy), G_MIN_2, M_MAX_2)
+    if status == RESCALE:
+        ax = math.ldexp(ax, k)
+        ay = math.ldexp(ay, k)
+        bx = math.ldexp(bx, k)
+        by = math.ldexp(by, k)
+        cx = math.ldexp(cx, k)
+        cy = math.ldexp(cy, k)
+    elif status == BIGNUM:
+        return _bignum(ax, ay, bx, by, cx, cy)
+    elif status == ALL_ZERO:
+        return 0.0
+    elif status == NOT_FINITE:
+        return math.nan
+    return _expansion(ax, ay, bx, by, cx, cy)
+
+
+@njit(cache=True)
+def orient2d(ax, ay, bx, by, cx, cy):
+    """Sign of det[[ax-cx, ay-cy], [bx-cx, by-cy]]: > 0 when a, b, c are counter-clockwise,
+    < 0 when clockwise, exactly 0 when collinear.  Exact for every finite double input.
+
+    Returns a float whose sign is the answer; its magnitude is only an estimate.
+    """
+    det = orient2d_filtered(ax, ay, bx, by, cx, cy)
+    if det == det:
+        return det
+    return orient2d_exact(ax, ay, bx, by, cx, cy)

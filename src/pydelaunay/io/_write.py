@@ -44,11 +44,11 @@ def as_int_table(values, what: str, widths, rows: int | None = None, low: int = 
                  high: int | None = None) -> np.ndarray:
     """`values` as an int64 (rows, k) array with k in `widths`, entries in [low, high)."""
     array = np.asarray(values)
-    if array.ndim == 1 and rows is not None and array.size == 0:
-        array = array.reshape(0, min(widths))
+    if array.size == 0 and array.ndim <= 1:
+        array = np.empty((0, min(widths)), np.int64)
     if array.ndim == 1 and 1 in widths:
         array = array.reshape(-1, 1)
-    if array.dtype.kind not in "biu":
+    if array.dtype.kind not in "iu":
         if array.dtype.kind != "f" or (array.size and not np.all(array == np.round(array))):
             raise ValueError(f"{what} must hold integers, got dtype {array.dtype}")
     if array.ndim != 2 or array.shape[1] not in widths:

@@ -1,0 +1,25 @@
+"""Exact geometric predicates: orient2d, incircle, orient3d and their building blocks.
+
+Every function is a numba ``@njit(cache=True)`` function on float64 scalars, callable from Python
+and from other jitted kernels.  Each predicate ``p`` comes as
+
+* ``p``            filter, then the exact path: exact sign for every finite double input;
+* ``p_filtered``   the double determinant when a rigorous error bound certifies its sign, else NaN;
+* ``p_exact``      the exact path alone (expansion arithmetic, big integers beyond its range);
+* ``p_fast``       plain double evaluation, not robust.
+
+Only the sign of a returned value is meaningful.  Shewchuk, *Adaptive Precision Floating-Point
+Arithmetic and Fast Robust Geometric Predicates* (1997).  This package imports nothing else of
+pydelaunay.
+"""
+from .incircle import incircle, incircle_exact, incircle_fast, incircle_filtered
+from .orient2d import orient2d, orient2d_exact, orient2d_fast, orient2d_filtered
+from .orient3d import orient3d, orient3d_exact, orient3d_fast, orient3d_filtered
+from .perturb import incircle_perturbed
+
+__all__ = [
+    "orient2d", "orient2d_exact", "orient2d_fast", "orient2d_filtered",
+    "incircle", "incircle_exact", "incircle_fast", "incircle_filtered",
+    "orient3d", "orient3d_exact", "orient3d_fast", "orient3d_filtered",
+    "incircle_perturbed",
+]

@@ -15,6 +15,7 @@ from ._arith import (diff_expansion, expansion_negate, expansion_product, expans
 from ._scaling import (ALL_ZERO, BIGNUM, G_MIN_2, M_MAX_2, NOT_FINITE, RESCALE,
                        choose_scale)
 
+_SIG = "float64(" + ", ".join(["float64"] * 6) + ")"  # one compiled version; ints convert
 _EPS = 2.0 ** -53
 ERRBOUND_A = (3.0 + 16.0 * _EPS) * _EPS
 # Stage A's bound assumes every product has relative error <= eps.  Nonzero differences of at
@@ -23,7 +24,7 @@ ERRBOUND_A = (3.0 + 16.0 * _EPS) * _EPS
 TINY_A = 2.0 ** -480
 
 
-@njit(cache=True)
+@njit(_SIG, cache=True)
 def orient2d_fast(ax, ay, bx, by, cx, cy):
     """Plain double evaluation: fast, not robust."""
     return (ax - cx) * (by - cy) - (ay - cy) * (bx - cx)
@@ -35,7 +36,7 @@ def _tiny(t, tiny):
     return t != 0.0 and abs(t) < tiny
 
 
-@njit(cache=True)
+@njit(_SIG, cache=True)
 def orient2d_filtered(ax, ay, bx, by, cx, cy):
     """The double determinant if its sign is certified by the error bound, else NaN."""
     acx = ax - cx
@@ -118,7 +119,7 @@ def _bignum(ax, ay, bx, by, cx, cy):
     return float(bn.sign(r[10]))
 
 
-@njit(cache=True)
+@njit(_SIG, cache=True)
 def orient2d_exact(ax, ay, bx, by, cx, cy):
     """Exact sign for every finite input; no filter needed in front.  NaN for inf/NaN input."""
     status, k = choose_scale((ax, ay, bx, by, cx, cy), G_MIN_2, M_MAX_2)
@@ -138,7 +139,7 @@ def orient2d_exact(ax, ay, bx, by, cx, cy):
     return _expansion(ax, ay, bx, by, cx, cy)
 
 
-@njit(cache=True)
+@njit(_SIG, cache=True)
 def orient2d(ax, ay, bx, by, cx, cy):
     """Sign of det[[ax-cx, ay-cy], [bx-cx, by-cy]]: > 0 when a, b, c are counter-clockwise,
     < 0 when clockwise, exactly 0 when collinear.  Exact for every finite double input.

@@ -1,0 +1,310 @@
+"""Randomized incremental Delaunay triangulation with walking point location and flips.
+
+de Berg, Cheong, van Kreveld, Overmars, *Computational Geometry* (3rd ed.), ch. 9: insert the
+points one at a time, split the triangle (or edge) containing the new point, then restore
+the Delaunay property by flipping the illegal edges opposite the new point (Lawson's
+legalization). Instead of the book's history DAG, the point is located by a visibility walk
+from the previous point (Devillers, Pion, Teillaud, *Walking in a triangulation*, 2002), which
+takes a few steps because points arrive in BRIO/Hilbert order (see ``order.py``).
+
+The bounding triangle of the book is replaced by a ghost vertex closing the hull (as in CGAL):
+a ghost triangle ``(a, b, GHOST)`` is "in conflict" with a point strictly to the left of
+``a -> b``, i.e. outside that hull edge, so hull growth is just more flips. Every decision is
+an exact predicate; incircle ties (four cocircular points) are broken by a symbolic
+perturbation of the lifted heights that depends on coordinates only, so the result is the
+unique Delaunay triangulation of the perturbed points whatever the insertion order.
+"""
+import numpy as np
+from numba import njit
+
+from ..mesh.topology import GHOST, flip, init_triangle, nxt, prv, split_edge, split_triangle
+from ..predicates import (incircle_filtered, incircle_perturbed, orient2d_exact,
+                          orient2d_filtered)
+
+# kernel status codes
+OK = 0
+ALL_COLLINEAR = 1        # fewer than three non-collinear points: no triangle exists
+SINGLE_POINT = 2         # all points coincide (or n == 1)
+EMPTY = 3
+
+# counters in the stats array
+S_ORIENT, S_ORIENT_EXACT, S_INCIRCLE, S_INCIRCLE_EXACT, S_FLIPS, S_STEPS, S_DUPLICATES, \
+    S_CREATED = range(8)
+STAT_NAMES = ("orient2d_calls", "orient2d_exact", "incircle_calls", "incircle_exact",
+              "flips", "walk_steps", "duplicates", "triangles_created")
+
+
+@njit(cache=True)
+def _orient(pts, a, b, c, stats):
+    ax = pts[a, 0]
+    ay = pts[a, 1]
+    bx = pts[b, 0]
+    by = pts[b, 1]
+    cx = pts[c, 0]
+    cy = pts[c, 1]
+    stats[S_ORIENT] += 1
+    d = orient2d_filtered(ax, ay, bx, by, cx, cy)
+    if d != d:
+        stats[S_ORIENT_EXACT] += 1
+        d = orient2d_exact(ax, ay, bx, by, cx, cy)
+    return d
+
+
+@njit(cache=True)
+def _in_conflict(pts, tv, u, p, stats):
+    """Whether point ``p`` violates the (perturbed) empty circle of triangle ``u``.
+
+    For a ghost triangle the "circle" is the open half-plane outside its hull edge. Points on
+    the hull edge's line are never in conflict here: the caller splits the edge when the
+    point lies on it, and a point beyond its end stays outside (it becomes a hull vertex).
+    """
+    a = tv[3 * u]
+    b = tv[3 * u + 1]
+    c = tv[3 * u + 2]
+    if a == GHOST:
+        return _orient(pts, b, c, p, stats) > 0.0
+    if b == GHOST:
+        return _orient(pts, c, a, p, stats) > 0.0
+    if c == GHOST:
+        return _orient(pts, a, b, p, stats) > 0.0
+    ax = pts[a, 0]
+    ay = pts[a, 1]
+    bx = pts[b, 0]
+    by = pts[b, 1]
+    cx = pts[c, 0]
+    cy = pts[c, 1]
+    px = pts[p, 0]
+    py = pts[p, 1]
+    stats[S_INCIRCLE] += 1
+    d = incircle_filtered(ax, ay, bx, by, cx, cy, px, py)
+    if d != d:
+        stats[S_INCIRCLE_EXACT] += 1
+        d = incircle_perturbed(ax, ay, bx, by, cx, cy, px, py)
+    return d > 0.0
+
+
+@njit(cache=True)
+def _locate(pts, tv, tn, start, p, stats):
+    """Walk from real triangle ``start`` towards ``p``.
+
+    Returns ``(t, zeros, where)``: the triangle reached and how ``p`` sits in it.
+    ``zeros == -1``: ``t`` is a ghost, ``p`` strictly outside its hull edge. Otherwise ``t`` is
+    real and contains ``p`` in its closure; ``zeros`` counts the edges whose line holds ``p``
+    and ``where`` is the corner opposite the one such edge (zeros == 1) or the corner at the
+    vertex ``p`` coincides with (zeros == 2).
+    """
+    t = start
+    entry = -1                    # corner of t through whose opposite edge we came in
+    while True:
+        stats[S_STEPS] += 1
+        v0 = tv[3 * t]
+        v1 = tv[3 * t + 1]
+        v2 = tv[3 * t + 2]
+        if v0 == GHOST or v1 == GHOST or v2 == GHOST:
+            return t, -1, 0
+        # the entry edge already has p strictly on this side: orient > 0, no need to test
+        o0 = 1.0
+        if entry != 0:
+            o0 = _orient(pts, v1, v2, p, stats)
+            if o0 < 0.0:
+                c = tn[3 * t]
+                t = c // 3
+                entry = c - 3 * t
+                continue
+        o1 = 1.0
+        if entry != 1:
+            o1 = _orient(pts, v2, v0, p, stats)
+            if o1 < 0.0:
+                c = tn[3 * t + 1]
+                t = c // 3
+                entry = c - 3 * t
+                continue
+        o2 = 1.0
+        if entry != 2:
+            o2 = _orient(pts, v0, v1, p, stats)
+            if o2 < 0.0:
+                c = tn[3 * t + 2]
+                t = c // 3
+                entry = c - 3 * t
+                continue
+        zeros = 0
+        where = 0
+        if o0 == 0.0:
+            zeros += 1
+            where = 0
+        if o1 == 0.0:
+            zeros += 1
+            where = 1
+        if o2 == 0.0:
+            zeros += 1
+            where = 2
+        if zeros == 2:
+            # p lies on two edge lines: it is the vertex they share
+            if o0 != 0.0:
+                where = 0
+            elif o1 != 0.0:
+                where = 1
+            else:
+                where = 2
+        return t, zeros, where
+
+
+@njit(cache=True)
+def _real_of_split(tv, t, t1, t2):
+    """After a ghost was split in three, the one new real triangle."""
+    for s in (t, t1, t2):
+        if tv[3 * s] != GHOST and tv[3 * s + 1] != GHOST and tv[3 * s + 2] != GHOST:
+            return s
+    return t
+
+
+@njit(cache=True)
+def insert_vertex(pts, tv, tn, ntri, p, start, stack, stats, dup_of):
+    """Insert vertex ``p`` into a Delaunay triangulation, keeping it Delaunay.
+
+    ``ntri`` slots are in use and at least four more are free (unchecked). Returns
+    ``(ntri, start, stack)``: the new slot count, a real triangle incident to ``p`` (or the
+    old start when ``p`` duplicates a vertex, recorded in ``dup_of[p]``) and the possibly
+    regrown legalization stack.
+    """
+    t, zeros, where = _locate(pts, tv, tn, start, p, stats)
+    sp = 0
+    if zeros == 2:
+        v = tv[3 * t + where]
+        dup_of[p] = v
+        stats[S_DUPLICATES] += 1
+        return ntri, t, stack
+    if zeros == 1:
+        c = 3 * t + where
+        u = tn[c] // 3
+        t3 = ntri
+        t4 = ntri + 1
+        split_edge(tv, tn, c, p, t3, t4)
+        ntri += 2
+        stats[S_CREATED] += 4
+        stack[0] = 3 * t + 2
+        stack[1] = 3 * t3 + 2
+        stack[2] = 3 * u + 2
+        stack[3] = 3 * t4 + 2
+        sp = 4
+        start = t
+    else:
+        t1 = ntri
+        t2 = ntri + 1
+        split_triangle(tv, tn, t, p, t1, t2)
+        ntri += 2
+        stats[S_CREATED] += 3
+        stack[0] = 3 * t + 2
+        stack[1] = 3 * t1 + 2
+        stack[2] = 3 * t2 + 2
+        sp = 3
+        start = t if zeros == 0 else _real_of_split(tv, t, t1, t2)
+    while sp > 0:
+        sp -= 1
+        c = stack[sp]
+        u = tn[c] // 3
+        if _in_conflict(pts, tv, u, p, stats):
+            j2 = flip(tv, tn, c)
+            stats[S_FLIPS] += 1
+            stats[S_CREATED] += 2
+            if sp + 2 > stack.shape[0]:
+                grown = np.empty(2 * stack.shape[0], dtype=stack.dtype)
+                grown[:sp] = stack[:sp]
+                stack = grown
+            stack[sp] = c
+            stack[sp + 1] = j2
+            sp += 2
+    return ntri, start, stack
+
+
+@njit(cache=True)
+def _first_triangle(pts, stats):
+    """Indices of the first three non-collinear points in insertion order, counter-clockwise,
+    or a status when there are none."""
+    n = pts.shape[0]
+    if n == 0:
+        return EMPTY, 0, 0, 0
+    p1 = -1
+    for i in range(1, n):
+        if pts[i, 0] != pts[0, 0] or pts[i, 1] != pts[0, 1]:
+            p1 = i
+            break
+    if p1 < 0:
+        return SINGLE_POINT, 0, 0, 0
+    for i in range(p1 + 1, n):
+        o = _orient(pts, 0, p1, i, stats)
+        if o > 0.0:
+            return OK, 0, p1, i
+        if o < 0.0:
+            return OK, 0, i, p1
+    return ALL_COLLINEAR, 0, p1, 0
+
+
+@njit(cache=True)
+def delaunay_kernel(pts):
+    """Delaunay triangulation of ``pts`` (finite float64 (n, 2), insertion order = row order).
+
+    Returns ``(status, tv, tn, ntri, dup_of, stats)`` with the internal ghost-closed arrays
+    (see ``mesh.topology``); ``dup_of[i]`` is the vertex that row ``i`` coincides with, or -1.
+    """
+    n = pts.shape[0]
+    stats = np.zeros(len(STAT_NAMES), dtype=np.int64)
+    dup_of = np.full(n, -1, dtype=np.int32)
+    # a triangulation of V vertices closed by one ghost vertex has 2 (V + 1) - 4 triangles
+    cap = max(2 * n, 4)
+    tv = np.empty(3 * cap, dtype=np.int32)
+    tn = np.empty(3 * cap, dtype=np.int32)
+    status, a, b, c = _first_triangle(pts, stats)
+    if status != OK:
+        return status, tv, tn, 0, dup_of, stats
+    ntri = init_triangle(tv, tn, a, b, c)
+    stats[S_CREATED] += 4
+    stack = np.empty(64, dtype=np.int32)
+    start = 0
+    for p in range(1, n):
+        if p == a or p == b or p == c:
+            continue
+        ntri, start, stack = insert_vertex(pts, tv, tn, ntri, p, start, stack, stats, dup_of)
+    return OK, tv, tn, ntri, dup_of, stats
+
+
+@njit(cache=True)
+def extract(tv, tn, ntri, labels):
+    """Public arrays from the internal ones: real triangles only, vertices relabelled by
+    ``labels`` (sorted position -> input row), neighbours -1 across the hull, and the hull as
+    a counter-clockwise loop of labels starting at its smallest label."""
+    newid = np.full(ntri, -1, dtype=np.int32)
+    m = 0
+    nh = 0
+    for t in range(ntri):
+        if tv[3 * t] == GHOST or tv[3 * t + 1] == GHOST or tv[3 * t + 2] == GHOST:
+            nh += 1
+        else:
+            newid[t] = m
+            m += 1
+    triangles = np.empty((m, 3), dtype=np.int32)
+    neighbors = np.empty((m, 3), dtype=np.int32)
+    nv = labels.shape[0]
+    hull_next = np.full(nv, -1, dtype=np.int32)
+    first = -1
+    for t in range(ntri):
+        i = newid[t]
+        if i < 0:
+            # ghost (x, y, GHOST) in some rotation: the hull runs y -> x
+            for k in range(3):
+                if tv[3 * t + k] == GHOST:
+                    x = tv[3 * t + nxt(k)]
+                    y = tv[3 * t + prv(k)]
+                    hull_next[y] = x
+                    if first < 0 or labels[y] < labels[first]:
+                        first = y
+            continue
+        for k in range(3):
+            triangles[i, k] = labels[tv[3 * t + k]]
+            neighbors[i, k] = newid[tn[3 * t + k] // 3]
+    hull = np.empty(nh, dtype=np.int32)
+    v = first
+    for h in range(nh):
+        hull[h] = labels[v]
+        v = hull_next[v]
+    return triangles, neighbors, hull

@@ -1,0 +1,160 @@
+"""Spatial insertion orders shared by the construction algorithms.
+
+Biased randomized insertion order (BRIO) with a Hilbert-curve sort inside each round:
+N. Amenta, S. Choi, G. Rote, *Incremental constructions con BRIO*, SoCG 2003. Each point
+is put in round ``r`` with probability halving towards the first round (the last round
+holds about half of the points); within a round points follow the Hilbert curve, so that
+consecutive insertions are close and the walking point location takes a few steps, while
+the rounds keep the randomisation that bounds the expected number of flips.
+
+The order only changes speed: the triangulation built on it is unique (ties are broken
+by a symbolic perturbation that depends on coordinates only), so ``seed`` never changes
+the result.
+"""
+import numpy as np
+from numba import njit
+
+HILBERT_BITS = 16          # cells per axis: 2**16; the key uses 32 bits
+RADIX_BITS = 11            # 2048 buckets per pass: the histogram stays in L1
+FIRST_ROUND_SIZE = 64      # points expected in the first BRIO round
+
+
+def _hilbert_tables():
+    """Tables that advance the Hilbert curve four levels (a nibble of x and of y) at a time.
+
+    A state is the symmetry of the square (swap, complement x, complement y) that maps the
+    input's lower bits into the current sub-square's frame; one level reads the quadrant
+    (ax, ay) in that frame, emits the digit (3 ax) xor ay and composes the rotation of the
+    classic curve (swap when ay == 0, and complement both when moreover ax == 1).
+    """
+    out = np.zeros((8, 256), dtype=np.int64)
+    nxt = np.zeros((8, 256), dtype=np.int64)
+    for state in range(8):
+        for idx in range(256):
+            xn, yn = idx >> 4, idx & 15
+            sw, cx, cy = state >> 2, (state >> 1) & 1, state & 1
+            digits = 0
+            for level in range(3, -1, -1):
+                bx = ((xn >> level) & 1) ^ cx
+                by = ((yn >> level) & 1) ^ cy
+                ax, ay = (by, bx) if sw else (bx, by)
+                digits = (digits << 2) | ((3 * ax) ^ ay)
+                if ay == 0:
+                    if ax == 1:
+                        cx, cy = cx ^ 1, cy ^ 1
+                    sw ^= 1
+            out[state, idx] = digits
+            nxt[state, idx] = (sw << 2) | (cx << 1) | cy
+    return out, nxt
+
+
+_HILBERT_OUT, _HILBERT_NEXT = _hilbert_tables()
+
+
+@njit(cache=True)
+def _hilbert_index(x, y):
+    """Position of the cell (x, y), 0 <= x, y < 2**16, along the Hilbert curve."""
+    d = 0
+    state = 0
+    for sh in (12, 8, 4, 0):
+        idx = (((x >> sh) & 15) << 4) | ((y >> sh) & 15)
+        d = (d << 8) | _HILBERT_OUT[state, idx]
+        state = _HILBERT_NEXT[state, idx]
+    return d
+
+
+@njit(cache=True)
+def _splitmix64(z):
+    z = (z + np.uint64(0x9E3779B97F4A7C15))
+    z = (z ^ (z >> np.uint64(30))) * np.uint64(0xBF58476D1CE4E5B9)
+    z = (z ^ (z >> np.uint64(27))) * np.uint64(0x94D049BB133111EB)
+    return z ^ (z >> np.uint64(31))
+
+
+@njit(cache=True)
+def brio_keys(points, seed):
+    """Sort keys ``(round << 32) | hilbert`` for every row of ``points`` (finite floats)."""
+    n = points.shape[0]
+    keys = np.empty(n, dtype=np.uint64)
+    if n == 0:
+        return keys
+    xmin = points[0, 0]
+    xmax = xmin
+    ymin = points[0, 1]
+    ymax = ymin
+    for i in range(n):
+        x = points[i, 0]
+        y = points[i, 1]
+        if x < xmin:
+            xmin = x
+        if x > xmax:
+            xmax = x
+        if y < ymin:
+            ymin = y
+        if y > ymax:
+            ymax = y
+    # one scale for both axes keeps the curve's cells square; the extent is computed
+    # with halves so that a span of two huge values of opposite sign cannot overflow
+    span = max(0.5 * xmax - 0.5 * xmin, 0.5 * ymax - 0.5 * ymin)
+    cells = float((1 << HILBERT_BITS) - 1)
+    scale = 0.0
+    if span > 0.0:
+        scale = 0.5 * cells / span
+    rounds = 1
+    while (FIRST_ROUND_SIZE << rounds) < n and rounds < 30:
+        rounds += 1
+    s = np.uint64(seed)
+    for i in range(n):
+        qx = int((0.5 * points[i, 0] - 0.5 * xmin) * scale)
+        qy = int((0.5 * points[i, 1] - 0.5 * ymin) * scale)
+        qx = min(max(qx, 0), (1 << HILBERT_BITS) - 1)
+        qy = min(max(qy, 0), (1 << HILBERT_BITS) - 1)
+        h = _hilbert_index(qx, qy)
+        # trailing zeros of a hash: 0 with probability 1/2, 1 with 1/4, ...
+        r = _splitmix64(s + np.uint64(i))
+        tz = 0
+        while tz < rounds - 1 and (r & np.uint64(1)) == 0:
+            r >>= np.uint64(1)
+            tz += 1
+        rnd = rounds - 1 - tz
+        keys[i] = (np.uint64(rnd) << np.uint64(32)) | np.uint64(h)
+    return keys
+
+
+@njit(cache=True)
+def radix_argsort(keys):
+    """Stable LSD radix argsort of uint64 keys; passes whose digit is constant are skipped."""
+    n = keys.shape[0]
+    order = np.arange(n, dtype=np.int64)
+    if n < 2:
+        return order
+    kmax = np.uint64(0)
+    for i in range(n):
+        if keys[i] > kmax:
+            kmax = keys[i]
+    tmp = np.empty(n, dtype=np.int64)
+    nb = 1 << RADIX_BITS
+    mask = np.uint64(nb - 1)
+    count = np.empty(nb + 1, dtype=np.int64)
+    shift = 0
+    while shift < 64 and (kmax >> np.uint64(shift)) != 0:
+        count[:] = 0
+        sh = np.uint64(shift)
+        for i in range(n):
+            count[np.int64((keys[i] >> sh) & mask) + 1] += 1
+        if count.max() < n:  # a constant digit needs no pass
+            for b in range(nb):
+                count[b + 1] += count[b]
+            for i in range(n):
+                o = order[i]
+                b = np.int64((keys[o] >> sh) & mask)
+                tmp[count[b]] = o
+                count[b] += 1
+            order, tmp = tmp, order
+        shift += RADIX_BITS
+    return order
+
+
+def insertion_order(points, seed=0x5EED):
+    """Indices of ``points`` in BRIO/Hilbert order (a permutation, int64)."""
+    return radix_argsort(brio_keys(points, seed))

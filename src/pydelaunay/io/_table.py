@@ -18,6 +18,7 @@ from __future__ import annotations
 import io
 import warnings
 from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
 
@@ -33,6 +34,7 @@ VERTEX = "vertex"      # a vertex number: base <= v < base + num_refs
 NEIGHBOR = "neighbor"  # a row number of the same file, or -1 for none
 
 INT_ROLES = (INDEX, MARKER, VERTEX, NEIGHBOR)
+_NUMBERED = (ATTR, VERTEX, NEIGHBOR)  # columns named "vertex 1", "vertex 2", ... in messages
 
 
 @dataclass(frozen=True)
@@ -45,8 +47,10 @@ class Layout:
         The file name, for messages.
     noun, plural : str
         What a row is ("vertex", "vertices").
-    roles, labels : tuple of str
-        Per column, its role and its name in messages ("x", "attribute 2", "marker").
+    groups : tuple of (role, label, count)
+        The columns in order, in runs of one role: ``(ATTR, "attribute", 3)`` is three
+        attribute columns, labelled "attribute 1" to "attribute 3" in messages. Kept in runs so
+        that a header declaring 10**9 attributes costs nothing until a row that wide exists.
     count : int
         The number of rows the header declares.
     header_line : int
@@ -62,16 +66,41 @@ class Layout:
     name: str
     noun: str
     plural: str
-    roles: tuple
-    labels: tuple
+    groups: tuple
     count: int
     header_line: int
     base: int | None = None
     base_source: str = ""
     num_refs: int | None = None
 
+    @property
+    def width(self) -> int:
+        return sum(count for _, _, count in self.groups)
+
+    def columns_of(self, int_roles: bool) -> int:
+        """How many columns are integer (True) or float (False) columns."""
+        return sum(count for role, _, count in self.groups if (role in INT_ROLES) == int_roles)
+
+    @cached_property
+    def roles(self) -> tuple:
+        """One role per column. Only expand after a row of `width` fields has been seen."""
+        return tuple(role for role, _, count in self.groups for _ in range(count))
+
+    @cached_property
+    def labels(self) -> tuple:
+        return tuple(f"{label} {k + 1}" if role in _NUMBERED else label
+                     for role, label, count in self.groups for k in range(count))
+
     def describe(self) -> str:
-        return f"{len(self.roles)} fields ({', '.join(self.labels)})"
+        names = []
+        for role, label, count in self.groups:
+            if role not in _NUMBERED:
+                names.extend([label] * count)
+            elif count <= 6:
+                names.extend(f"{label} {k + 1}" for k in range(count))
+            elif count:
+                names.append(f"{label} 1 to {label} {count}")
+        return f"{self.width} fields ({', '.join(names)})"
 
 
 def read_rows(layout: Layout, text: str, body_start: int, body_line: int):
@@ -120,41 +149,39 @@ def _first_row_fields(body: str) -> int:
 
 def _fast_rows(layout: Layout, body: str):
     """The whole-array pass: the parsed arrays if every check passes, else None."""
-    width = len(layout.roles)
     first = _first_row_fields(body)
     if first == 0:
-        rows = 0
-        ints = np.empty((0, sum(r in INT_ROLES for r in layout.roles)), np.int64)
-        floats = np.empty((0, width - ints.shape[1]), np.float64)
-    else:
-        if first != width:
-            # Also guards the dtype below against a header declaring 10**9 attributes.
+        if layout.count != 0:
             return None
-        dtype = np.dtype([(f"c{k}", np.int64 if role in INT_ROLES else np.float64)
-                          for k, role in enumerate(layout.roles)])
-        comments = "#" if "#" in body else None
-        try:
-            with warnings.catch_warnings():
-                warnings.simplefilter("ignore")
-                table = np.loadtxt(io.StringIO(body), dtype=dtype, comments=comments, ndmin=1)
-        except ValueError:
-            return None
-        rows = table.shape[0]
-        int_cols = [table[f"c{k}"] for k, r in enumerate(layout.roles) if r in INT_ROLES]
-        float_cols = [table[f"c{k}"] for k, r in enumerate(layout.roles) if r not in INT_ROLES]
-        ints = np.empty((rows, len(int_cols)), np.int64)
-        floats = np.empty((rows, len(float_cols)), np.float64)
-        for k, col in enumerate(int_cols):
-            ints[:, k] = col
-        for k, col in enumerate(float_cols):
-            floats[:, k] = col
+        ints = np.empty((0, layout.columns_of(True)), np.int64)
+        floats = np.empty((0, layout.columns_of(False)), np.float64)
+        return ints, floats, (layout.base if layout.base is not None else 0)
+    if first != layout.width:
+        # Also guards the expansion below against a header declaring 10**9 attributes.
+        return None
+    dtype = np.dtype([(f"c{k}", np.int64 if role in INT_ROLES else np.float64)
+                      for k, role in enumerate(layout.roles)])
+    comments = "#" if "#" in body else None
+    try:
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            table = np.loadtxt(io.StringIO(body), dtype=dtype, comments=comments, ndmin=1)
+    except ValueError:
+        return None
+    rows = table.shape[0]
+    int_cols = [table[f"c{k}"] for k, r in enumerate(layout.roles) if r in INT_ROLES]
+    float_cols = [table[f"c{k}"] for k, r in enumerate(layout.roles) if r not in INT_ROLES]
+    ints = np.empty((rows, len(int_cols)), np.int64)
+    floats = np.empty((rows, len(float_cols)), np.float64)
+    for k, col in enumerate(int_cols):
+        ints[:, k] = col
+    for k, col in enumerate(float_cols):
+        floats[:, k] = col
     if rows != layout.count:
         return None
-    base = layout.base if layout.base is not None else 0
-    if rows:
-        base = int(ints[0, 0])
-        if base not in (0, 1) or (layout.base is not None and base != layout.base):
-            return None
+    base = int(ints[0, 0])
+    if base not in (0, 1) or (layout.base is not None and base != layout.base):
+        return None
     ki = kf = 0
     for role in layout.roles:
         if role in INT_ROLES:
@@ -181,7 +208,7 @@ def _fast_rows(layout: Layout, body: str):
 def _slow_check(layout: Layout, body: str, line_no: int) -> None:
     """Walk the rows one line at a time and raise at the first one that is wrong."""
     name = layout.name
-    width = len(layout.roles)
+    width = layout.width
     base = layout.base
     row = 0
     for line in body.split("\n"):

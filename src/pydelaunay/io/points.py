@@ -33,7 +33,8 @@ def read_points(path, *, columns=None) -> np.ndarray:
         Triangle's format, via :func:`read_node` (attributes and markers are dropped).
     ``.npy``
         A numeric numpy array of shape (n, 2), read with ``allow_pickle=False``; object, string,
-        boolean and complex arrays are refused, as are integers too large to be exact doubles.
+        boolean and complex arrays are refused, as are integers beyond 2**53 in magnitude
+        (not every one of them is an exact double).
     ``.csv``
         Comma-separated numbers, one point a line. The first line may be a header of
         non-numeric names (``x,y``), which is skipped.
@@ -127,7 +128,9 @@ def _read_npy(name: str, columns) -> np.ndarray:
     if columns is not None:
         array = array[:, list(columns)]
     if dtype.kind in "iu" and array.size:
-        big = np.abs(array.astype(np.float64)) > _EXACT_INT
+        # Compare as integers: the float conversion itself is what may round.
+        big = (array > _EXACT_INT) if dtype.kind == "u" else (
+            (array > _EXACT_INT) | (array < -_EXACT_INT))
         if big.any():
             row = int(np.flatnonzero(big.any(axis=1))[0])
             raise FormatError(

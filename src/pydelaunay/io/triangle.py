@@ -138,11 +138,9 @@ def read_node(path) -> NodeData:
         raise FormatError(f"header: dimension must be 2, found {dim}", name, line_no)
     if nmark not in (0, 1):
         raise FormatError(f"header: #markers must be 0 or 1, found {nmark}", name, line_no)
-    layout = Layout(name, "vertex", "vertices",
-                    (INDEX, COORD, COORD) + (ATTR,) * nattr + (MARKER,) * nmark,
-                    ("index", "x", "y") + tuple(f"attribute {k + 1}" for k in range(nattr))
-                    + ("marker",) * nmark,
-                    count, line_no)
+    groups = ((INDEX, "index", 1), (COORD, "x", 1), (COORD, "y", 1),
+              (ATTR, "attribute", nattr), (MARKER, "marker", nmark))
+    layout = Layout(name, "vertex", "vertices", groups, count, line_no)
     ints, floats, base = read_rows(layout, text, end, line_no + 1)
     points = np.ascontiguousarray(floats[:, :2])
     attributes = np.ascontiguousarray(floats[:, 2:])
@@ -213,11 +211,8 @@ def read_ele(path, num_points: int | None = None, first_index: int | None = None
     if corners not in (3, 6):
         raise FormatError(f"header: nodes per triangle must be 3 or 6, found {corners}", name,
                           line_no)
-    layout = Layout(name, "triangle", "triangles",
-                    (INDEX,) + (VERTEX,) * corners + (ATTR,) * nattr,
-                    ("index",) + tuple(f"vertex {k + 1}" for k in range(corners))
-                    + tuple(f"attribute {k + 1}" for k in range(nattr)),
-                    count, line_no, **args)
+    groups = ((INDEX, "index", 1), (VERTEX, "vertex", corners), (ATTR, "attribute", nattr))
+    layout = Layout(name, "triangle", "triangles", groups, count, line_no, **args)
     ints, floats, base = read_rows(layout, text, end, line_no + 1)
     triangles = (ints[:, 1:] - base).astype(np.int32)
     return EleData(triangles, np.ascontiguousarray(floats), base)
@@ -265,8 +260,8 @@ def read_neigh(path, first_index: int | None = None) -> NeighData:
     count, per = header
     if per != 3:
         raise FormatError(f"header: neighbors per triangle must be 3, found {per}", name, line_no)
-    layout = Layout(name, "triangle", "triangles", (INDEX,) + (NEIGHBOR,) * 3,
-                    ("index", "neighbor 1", "neighbor 2", "neighbor 3"), count, line_no,
+    groups = ((INDEX, "index", 1), (NEIGHBOR, "neighbor", 3))
+    layout = Layout(name, "triangle", "triangles", groups, count, line_no,
                     base=args["base"], base_source=args["base_source"])
     ints, _, base = read_rows(layout, text, end, line_no + 1)
     neighbors = ints[:, 1:]
@@ -322,9 +317,8 @@ def read_edge(path, num_points: int | None = None, first_index: int | None = Non
     count, nmark = header
     if nmark not in (0, 1):
         raise FormatError(f"header: #markers must be 0 or 1, found {nmark}", name, line_no)
-    layout = Layout(name, "edge", "edges", (INDEX, VERTEX, VERTEX) + (MARKER,) * nmark,
-                    ("index", "endpoint 1", "endpoint 2") + ("marker",) * nmark,
-                    count, line_no, **args)
+    groups = ((INDEX, "index", 1), (VERTEX, "endpoint", 2), (MARKER, "marker", nmark))
+    layout = Layout(name, "edge", "edges", groups, count, line_no, **args)
     ints, _, base = read_rows(layout, text, end, line_no + 1)
     edges = (ints[:, 1:3] - base).astype(np.int32)
     markers = ints[:, 3].astype(np.int32) if nmark else None

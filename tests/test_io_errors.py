@@ -59,7 +59,8 @@ def test_huge_count_in_tiny_file_fails_fast(tmp_path):
 def test_huge_attribute_count_fails_fast(tmp_path):
     start = time.perf_counter()
     expect(tmp_path, "1 2 1000000000 0\n0 1 2\n", read_node, 2,
-           "expected 1000000003 fields (index, x, y, attribute 1 to attribute 1000000000)", "found 3")
+           "expected 1000000003 fields (index, x, y, attribute 1 to attribute 1000000000)",
+           "found 3")
     assert time.perf_counter() - start < 1.0
 
 
@@ -172,16 +173,16 @@ def test_ele_numbering_mixups(tmp_path):
            name="a.ele", num_points=4, first_index=0)
     # 0-based vertex indices in a file numbered from 1
     expect(tmp_path, "1 3 0\n1 0 1 2\n", read_ele, 2,
-           "vertex 1 0 is below the first vertex number 1", "0-based indices in a 1-based file",
+           "vertex 1 = 0 is below the first vertex number 1", "0-based indices in a 1-based file",
            name="b.ele")
     # 1-based vertex indices in a 0-based file: only visible with num_points
     text = "2 3 0\n0 1 2 3\n1 3 4 1\n"
     assert read_ele_ok(tmp_path, text).triangles.max() == 4
-    expect(tmp_path, text, read_ele, 3, "vertex 2 4 out of range: there are 4 vertices, "
+    expect(tmp_path, text, read_ele, 3, "vertex 2 = 4 is out of range: there are 4 vertices, "
            "numbered 0 to 3", "1-based indices in a 0-based file", name="c.ele", num_points=4)
-    expect(tmp_path, "1 3 0\n1 1 2 9\n", read_ele, 2, "vertex 3 9 out of range",
+    expect(tmp_path, "1 3 0\n1 1 2 9\n", read_ele, 2, "vertex 3 = 9 is out of range",
            "numbered 1 to 4", name="d.ele", num_points=4, first_index=1)
-    expect(tmp_path, "1 3 0\n0 0 -1 2\n", read_ele, 2, "vertex 2 -1 is below",
+    expect(tmp_path, "1 3 0\n0 0 -1 2\n", read_ele, 2, "vertex 2 = -1 is below",
            name="e.ele", num_points=4)
 
 
@@ -203,9 +204,10 @@ def test_neigh_errors(tmp_path):
     kw = {"name": "m.neigh"}
     expect(tmp_path, "2 4\n", read_neigh, 1, "neighbors per triangle must be 3, found 4", **kw)
     expect(tmp_path, "2 3\n0 1 -1 -1\n1 0 2 -1\n", read_neigh, 3,
-           "neighbor 2 2 out of range: expected -1 (none) or a triangle number from 0 to 1", **kw)
+           "neighbor 2 = 2 is out of range: expected -1 (none) or a triangle number from 0 to 1",
+           **kw)
     # Triangle writes -1 for "none" whatever the base: a 0 in a 1-based file is a mixup
-    expect(tmp_path, "2 3\n1 2 0 -1\n2 1 -1 -1\n", read_neigh, 2, "neighbor 2 0 out of range",
+    expect(tmp_path, "2 3\n1 2 0 -1\n2 1 -1 -1\n", read_neigh, 2, "neighbor 2 = 0 is out of range",
            "from 1 to 2", name="n.neigh")
     expect(tmp_path, "1 3\n1 -1 -1 -1\n", read_neigh, 2, "triangle numbering starts at 1",
            name="o.neigh", first_index=0)
@@ -216,7 +218,7 @@ def test_edge_errors(tmp_path):
     expect(tmp_path, "1 2\n", read_edge, 1, "#markers must be 0 or 1, found 2", **kw)
     expect(tmp_path, "2 1\n0 0 1 1\n1 1 2 b\n", read_edge, 3, "edge marker: expected an integer",
            "'b'", **kw)
-    expect(tmp_path, "2 0\n1 1 2\n2 2 3\n", read_edge, 3, "endpoint 2 3 out of range",
+    expect(tmp_path, "2 0\n1 1 2\n2 2 3\n", read_edge, 3, "endpoint 2 = 3 is out of range",
            name="n.edge", num_points=2, first_index=1)
     expect(tmp_path, "1 0\n0 0 1\n", read_edge, 2, "edge numbering starts at 0",
            name="o.edge", first_index=1)

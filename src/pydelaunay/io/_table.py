@@ -258,7 +258,7 @@ def _check_row(layout: Layout, fields, row: int, base, line_no: int):
         elif role == NEIGHBOR:
             if value != -1 and not base <= value < base + layout.count:
                 raise FormatError(
-                    f"{label} {value} out of range: expected -1 (none) or a triangle number "
+                    f"{label} = {value} is out of range: expected -1 (none) or a triangle number "
                     f"from {base} to {base + layout.count - 1}", name, line_no)
     return base
 
@@ -281,13 +281,14 @@ def _check_vertex(layout: Layout, value: int, base: int, label: str, line_no: in
     if value < base:
         hint = " (0-based indices in a 1-based file?)" if value == 0 and base == 1 else ""
         raise FormatError(
-            f"{label} {value} is below the first vertex number {base}{hint}", name, line_no)
+            f"{label} = {value} is below the first vertex number {base}{hint}", name, line_no)
     limit = layout.num_refs
     if limit is None:
         if value > INT32_MAX:
-            raise FormatError(f"{label} {value} does not fit in 32 bits", name, line_no)
+            raise FormatError(f"{label} = {value} does not fit in 32 bits", name, line_no)
     elif value >= base + limit:
-        hint = " (1-based indices in a 0-based file?)" if value == base + limit and base == 0 else ""
+        mixup = value == base + limit and base == 0
+        hint = " (1-based indices in a 0-based file?)" if mixup else ""
         raise FormatError(
-            f"{label} {value} out of range: there are {limit} vertices, numbered {base} to "
+            f"{label} = {value} is out of range: there are {limit} vertices, numbered {base} to "
             f"{base + limit - 1}{hint}", name, line_no)

@@ -83,7 +83,7 @@ def _expansion(ax, ay, bx, by, cx, cy):
     if acx_t == 0.0 and bcx_t == 0.0 and acy_t == 0.0 and bcy_t == 0.0:
         # Intermediate stage: the rounded differences are exact, no arrays needed.
         return _exact_differences(acx, bcx, acy, bcy)
-    w = np.empty(48)
+    w = np.empty(52)
     acx = w[0:2]
     bcx = w[2:4]
     acy = w[4:6]
@@ -99,7 +99,7 @@ def _expansion(ax, ay, bx, by, cx, cy):
     nl = expansion_product(acx, n_acx, bcy, n_bcy, left, t1, t2)
     nr = expansion_product(acy, n_acy, bcx, n_bcx, right, t1, t2)
     expansion_negate(right, nr)
-    det = w[36:48]
+    det = w[36:52]
     n = expansion_sum(left, nl, right, nr, det)
     return expansion_top(det, n)
 

@@ -1,13 +1,17 @@
 """Every malformed input raises FormatError naming the file and the right line."""
 
+import io
 import pickle
 import time
 
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from pydelaunay.io import (FormatError, read_edge, read_ele, read_neigh, read_node, read_points,
                            write_edge, write_ele, write_neigh, write_node)
+from pydelaunay.io._source import _INT_RE, is_number
 
 
 def expect(tmp_path, text, reader, line, *fragments, name="bad.node", **kwargs):
@@ -342,3 +346,44 @@ def test_writer_validation(tmp_path):
         write_neigh(p, [[-2, -1, -1]])
     with pytest.raises(ValueError, match="must hold integers"):
         write_edge(p, [["a", "b"]])
+
+
+# ---- the fast and slow passes agree -------------------------------------------------------------
+
+@settings(max_examples=300, deadline=None)
+@given(st.text(alphabet="0123456789.eE+-naifty", min_size=1, max_size=7))
+def test_token_grammar_matches_loadtxt(token):
+    def loads(dtype):
+        try:
+            np.loadtxt(io.StringIO(f"0 {token}\n"), dtype=dtype, ndmin=2)
+            return True
+        except ValueError:
+            return False
+
+    assert is_number(token) == loads(np.float64)
+    assert (_INT_RE.fullmatch(token) is not None) == loads(np.int64)
+
+
+MUTATIONS = st.lists(st.tuples(st.integers(0, 10**6), st.sampled_from(
+    ["", "0", "1", "9", ".", "-", "e", "x", "#", " ", "\n", "nan", "\t", "2.5", "-1"])),
+    min_size=1, max_size=4)
+
+
+@settings(max_examples=200, deadline=None)
+@given(MUTATIONS, st.booleans())
+def test_corrupted_files_raise_format_error_only(tmp_path_factory, mutations, replace):
+    """Whatever is broken, the reader either succeeds or names a line; it never disagrees."""
+    base = tmp_path_factory.mktemp("fuzz")
+    node = list("5 2 1 1\n1 0 0 0.5 1\n2 1 0 1.5 1\n3 1 1 2.5 0\n4 0 1 3.5 0\n5 .5 .5 9 0\n")
+    ele = list("4 3\n1 5 1 2\n2 5 2 3\n3 5 3 4\n4 5 4 1\n")
+    for text, name, reader, kwargs in ((node, "f.node", read_node, {}),
+                                       (ele, "f.ele", read_ele, {"num_points": 5})):
+        for position, piece in mutations:
+            k = position % (len(text) + 1)
+            text[k:k + int(replace)] = list(piece)
+        (base / name).write_text("".join(text))
+        try:
+            reader(base / name, **kwargs)
+        except FormatError as err:
+            assert "internal" not in str(err)
+            assert str(err).startswith(f"{base / name}")

@@ -144,3 +144,21 @@ def expansion_top(e, elen):
     if elen == 0:
         return 0.0
     return e[elen - 1]
+
+
+@njit(cache=True)
+def cross_expansion(ux, uy, vx, vy, out):
+    """out = ux*vy - uy*vx exactly (at most 4 components); return the length."""
+    p, pe = two_product(ux, vy)
+    q, qe = two_product(uy, vx)
+    # (pe + p) - (qe + q) by two grow-expansion steps: increasing magnitude, zeros possible
+    s, h0 = two_sum(pe, -qe)
+    h2, h1 = two_sum(p, s)
+    s, h1 = two_sum(h1, -q)
+    h3, h2 = two_sum(h2, s)
+    n = 0
+    for h in (h0, h1, h2, h3):
+        if h != 0.0:
+            out[n] = h
+            n += 1
+    return n

@@ -19,8 +19,8 @@ import numpy as np
 from numba import njit
 
 from . import _bignum as bn
-from ._arith import (diff_expansion, expansion_negate, expansion_product, expansion_sum,
-                     expansion_top)
+from ._arith import (cross_expansion, diff_expansion, expansion_negate, expansion_product,
+                     expansion_scale, expansion_sum, expansion_top, two_sum)
 from ._scaling import (ALL_ZERO, BIGNUM, G_MIN_4, M_MAX_4, NOT_FINITE, RESCALE,
                        choose_scale)
 
@@ -107,8 +107,54 @@ def _term(w, o, ux, nux, uy, nuy, vx, nvx, vy, nvy, wx, nwx, wy, nwy, m, out):
 
 
 @njit(cache=True)
+def _lifted_term(w, o, ux, uy, cross, ncross, out):
+    """out = (ux^2 + uy^2) * cross for doubles ux, uy; scratch w[o:o+40]; return the length."""
+    t8 = w[o:o + 8]
+    x16 = w[o + 8:o + 24]
+    y16 = w[o + 24:o + 40]
+    n = expansion_scale(cross, ncross, ux, t8)
+    nx = expansion_scale(t8, n, ux, x16)
+    n = expansion_scale(cross, ncross, uy, t8)
+    ny = expansion_scale(t8, n, uy, y16)
+    return expansion_sum(x16, nx, y16, ny, out)
+
+
+@njit(cache=True)
+def _exact_differences(adx, ady, bdx, bdy, cdx, cdy):
+    """Intermediate stage: exact sign when the six differences are exact doubles (grids,
+    exactly cocircular input).  One small buffer, no products of long expansions."""
+    w = np.empty(308)
+    bc = w[0:4]
+    ca = w[4:8]
+    ab = w[8:12]
+    nbc = cross_expansion(bdx, bdy, cdx, cdy, bc)
+    nca = cross_expansion(cdx, cdy, adx, ady, ca)
+    nab = cross_expansion(adx, ady, bdx, bdy, ab)
+    at = w[52:84]
+    bt = w[84:116]
+    ct = w[116:148]
+    na = _lifted_term(w, 12, adx, ady, bc, nbc, at)
+    nb = _lifted_term(w, 12, bdx, bdy, ca, nca, bt)
+    nc = _lifted_term(w, 12, cdx, cdy, ab, nab, ct)
+    s = w[148:212]
+    det = w[212:308]
+    ns = expansion_sum(at, na, bt, nb, s)
+    n = expansion_sum(s, ns, ct, nc, det)
+    return expansion_top(det, n)
+
+
+@njit(cache=True)
 def _expansion(ax, ay, bx, by, cx, cy, dx, dy):
     """Exact sign by expansion arithmetic; inputs must lie in the degree-4 safe range."""
+    h0, t0 = two_sum(ax, -dx)
+    h1, t1 = two_sum(ay, -dy)
+    h2, t2 = two_sum(bx, -dx)
+    h3, t3 = two_sum(by, -dy)
+    h4, t4 = two_sum(cx, -dx)
+    h5, t5 = two_sum(cy, -dy)
+    if t0 == 0.0 and t1 == 0.0 and t2 == 0.0 and t3 == 0.0 and t4 == 0.0 and t5 == 0.0:
+        return _exact_differences(h0, h1, h2, h3, h4, h5)
+    # Some difference has a tail: each difference becomes a two-component expansion.
     dif = np.empty(12)
     adx = dif[0:2]
     ady = dif[2:4]

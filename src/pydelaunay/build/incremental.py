@@ -34,56 +34,27 @@ STAT_NAMES = ("orient2d_calls", "orient2d_exact", "incircle_calls", "incircle_ex
               "flips", "walk_steps", "duplicates", "triangles_created")
 
 
-@njit(cache=True)
-def _orient(pts, a, b, c, stats):
-    ax = pts[a, 0]
-    ay = pts[a, 1]
-    bx = pts[b, 0]
-    by = pts[b, 1]
-    cx = pts[c, 0]
-    cy = pts[c, 1]
-    stats[S_ORIENT] += 1
+# The helpers below take coordinates, not arrays: passing an array into a helper makes numba
+# count references around every call, which cost half the run time in the hot loops.
+@njit(cache=True, inline="always")
+def _orient(ax, ay, bx, by, cx, cy):
+    """Exact orient2d of three points and 1 when the exact path was needed, else 0."""
     d = orient2d_filtered(ax, ay, bx, by, cx, cy)
     if d != d:
-        stats[S_ORIENT_EXACT] += 1
-        d = orient2d_exact(ax, ay, bx, by, cx, cy)
-    return d
+        return orient2d_exact(ax, ay, bx, by, cx, cy), 1
+    return d, 0
 
 
-@njit(cache=True)
-def _in_conflict(pts, tv, u, p, stats):
-    """Whether point ``p`` violates the (perturbed) empty circle of triangle ``u``.
-
-    For a ghost triangle the "circle" is the open half-plane outside its hull edge. Points on
-    the hull edge's line are never in conflict here: the caller splits the edge when the
-    point lies on it, and a point beyond its end stays outside (it becomes a hull vertex).
-    """
-    a = tv[3 * u]
-    b = tv[3 * u + 1]
-    c = tv[3 * u + 2]
-    if a == GHOST:
-        return _orient(pts, b, c, p, stats) > 0.0
-    if b == GHOST:
-        return _orient(pts, c, a, p, stats) > 0.0
-    if c == GHOST:
-        return _orient(pts, a, b, p, stats) > 0.0
-    ax = pts[a, 0]
-    ay = pts[a, 1]
-    bx = pts[b, 0]
-    by = pts[b, 1]
-    cx = pts[c, 0]
-    cy = pts[c, 1]
-    px = pts[p, 0]
-    py = pts[p, 1]
-    stats[S_INCIRCLE] += 1
-    d = incircle_filtered(ax, ay, bx, by, cx, cy, px, py)
+@njit(cache=True, inline="always")
+def _incircle(ax, ay, bx, by, cx, cy, dx, dy):
+    """Exact perturbed incircle and 1 when the exact path was needed, else 0."""
+    d = incircle_filtered(ax, ay, bx, by, cx, cy, dx, dy)
     if d != d:
-        stats[S_INCIRCLE_EXACT] += 1
-        d = incircle_perturbed(ax, ay, bx, by, cx, cy, px, py)
-    return d > 0.0
+        return incircle_perturbed(ax, ay, bx, by, cx, cy, dx, dy), 1
+    return d, 0
 
 
-@njit(cache=True)
+@njit(cache=True, _nrt=False)
 def _locate(pts, tv, tn, start, p, stats):
     """Walk from real triangle ``start`` towards ``p``.
 
@@ -93,19 +64,34 @@ def _locate(pts, tv, tn, start, p, stats):
     and ``where`` is the corner opposite the one such edge (zeros == 1) or the corner at the
     vertex ``p`` coincides with (zeros == 2).
     """
+    px = pts[p, 0]
+    py = pts[p, 1]
     t = start
     entry = -1                    # corner of t through whose opposite edge we came in
+    steps = 0
+    calls = 0
+    exact = 0
+    zeros = -1
+    where = 0
     while True:
-        stats[S_STEPS] += 1
+        steps += 1
         v0 = tv[3 * t]
         v1 = tv[3 * t + 1]
         v2 = tv[3 * t + 2]
         if v0 == GHOST or v1 == GHOST or v2 == GHOST:
-            return t, -1, 0
+            break
+        x0 = pts[v0, 0]
+        y0 = pts[v0, 1]
+        x1 = pts[v1, 0]
+        y1 = pts[v1, 1]
+        x2 = pts[v2, 0]
+        y2 = pts[v2, 1]
         # the entry edge already has p strictly on this side: orient > 0, no need to test
         o0 = 1.0
         if entry != 0:
-            o0 = _orient(pts, v1, v2, p, stats)
+            o0, x = _orient(x1, y1, x2, y2, px, py)
+            calls += 1
+            exact += x
             if o0 < 0.0:
                 c = tn[3 * t]
                 t = c // 3
@@ -113,7 +99,9 @@ def _locate(pts, tv, tn, start, p, stats):
                 continue
         o1 = 1.0
         if entry != 1:
-            o1 = _orient(pts, v2, v0, p, stats)
+            o1, x = _orient(x2, y2, x0, y0, px, py)
+            calls += 1
+            exact += x
             if o1 < 0.0:
                 c = tn[3 * t + 1]
                 t = c // 3
@@ -121,14 +109,15 @@ def _locate(pts, tv, tn, start, p, stats):
                 continue
         o2 = 1.0
         if entry != 2:
-            o2 = _orient(pts, v0, v1, p, stats)
+            o2, x = _orient(x0, y0, x1, y1, px, py)
+            calls += 1
+            exact += x
             if o2 < 0.0:
                 c = tn[3 * t + 2]
                 t = c // 3
                 entry = c - 3 * t
                 continue
         zeros = 0
-        where = 0
         if o0 == 0.0:
             zeros += 1
             where = 0
@@ -146,10 +135,14 @@ def _locate(pts, tv, tn, start, p, stats):
                 where = 1
             else:
                 where = 2
-        return t, zeros, where
+        break
+    stats[S_STEPS] += steps
+    stats[S_ORIENT] += calls
+    stats[S_ORIENT_EXACT] += exact
+    return t, zeros, where
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _real_of_split(tv, t, t1, t2):
     """After a ghost was split in three, the one new real triangle."""
     for s in (t, t1, t2):
@@ -158,22 +151,20 @@ def _real_of_split(tv, t, t1, t2):
     return t
 
 
-@njit(cache=True)
+@njit(cache=True, _nrt=False)
 def insert_vertex(pts, tv, tn, ntri, p, start, stack, stats, dup_of):
     """Insert vertex ``p`` into a Delaunay triangulation, keeping it Delaunay.
 
-    ``ntri`` slots are in use and at least four more are free (unchecked). Returns
-    ``(ntri, start, stack)``: the new slot count, a real triangle incident to ``p`` (or the
-    old start when ``p`` duplicates a vertex, recorded in ``dup_of[p]``) and the possibly
-    regrown legalization stack.
+    ``ntri`` slots are in use and at least two more are free; ``stack`` holds at least the
+    final degree of ``p`` plus four entries (both unchecked). Returns ``(ntri, start)``: the
+    new slot count and a real triangle incident to ``p`` (or, when ``p`` duplicates a vertex,
+    recorded in ``dup_of[p]``, a triangle at that vertex).
     """
     t, zeros, where = _locate(pts, tv, tn, start, p, stats)
-    sp = 0
     if zeros == 2:
-        v = tv[3 * t + where]
-        dup_of[p] = v
+        dup_of[p] = tv[3 * t + where]
         stats[S_DUPLICATES] += 1
-        return ntri, t, stack
+        return ntri, t
     if zeros == 1:
         c = 3 * t + where
         u = tn[c] // 3
@@ -181,7 +172,7 @@ def insert_vertex(pts, tv, tn, ntri, p, start, stack, stats, dup_of):
         t4 = ntri + 1
         split_edge(tv, tn, c, p, t3, t4)
         ntri += 2
-        stats[S_CREATED] += 4
+        created = 4
         stack[0] = 3 * t + 2
         stack[1] = 3 * t3 + 2
         stack[2] = 3 * u + 2
@@ -193,28 +184,59 @@ def insert_vertex(pts, tv, tn, ntri, p, start, stack, stats, dup_of):
         t2 = ntri + 1
         split_triangle(tv, tn, t, p, t1, t2)
         ntri += 2
-        stats[S_CREATED] += 3
+        created = 3
         stack[0] = 3 * t + 2
         stack[1] = 3 * t1 + 2
         stack[2] = 3 * t2 + 2
         sp = 3
         start = t if zeros == 0 else _real_of_split(tv, t, t1, t2)
+    # Lawson legalization: an edge opposite p is illegal when p is in conflict with the
+    # triangle across it; flipping it makes two new edges opposite p to test.
+    px = pts[p, 0]
+    py = pts[p, 1]
+    n_orient = 0
+    n_orient_exact = 0
+    n_incircle = 0
+    n_incircle_exact = 0
+    flips = 0
     while sp > 0:
         sp -= 1
         c = stack[sp]
         u = tn[c] // 3
-        if _in_conflict(pts, tv, u, p, stats):
+        a = tv[3 * u]
+        b = tv[3 * u + 1]
+        d = tv[3 * u + 2]
+        if a == GHOST or b == GHOST or d == GHOST:
+            # a ghost's "circle" is the open half-plane outside its hull edge x -> y; a point
+            # on that line is never in conflict: on the edge it was split above, beyond its
+            # end it becomes a hull vertex and the collinear neighbour stays one too
+            if a == GHOST:
+                x, y = b, d
+            elif b == GHOST:
+                x, y = d, a
+            else:
+                x, y = a, b
+            s, e = _orient(pts[x, 0], pts[x, 1], pts[y, 0], pts[y, 1], px, py)
+            n_orient += 1
+            n_orient_exact += e
+        else:
+            s, e = _incircle(pts[a, 0], pts[a, 1], pts[b, 0], pts[b, 1],
+                             pts[d, 0], pts[d, 1], px, py)
+            n_incircle += 1
+            n_incircle_exact += e
+        if s > 0.0:
             j2 = flip(tv, tn, c)
-            stats[S_FLIPS] += 1
-            stats[S_CREATED] += 2
-            if sp + 2 > stack.shape[0]:
-                grown = np.empty(2 * stack.shape[0], dtype=stack.dtype)
-                grown[:sp] = stack[:sp]
-                stack = grown
+            flips += 1
             stack[sp] = c
             stack[sp + 1] = j2
             sp += 2
-    return ntri, start, stack
+    stats[S_ORIENT] += n_orient
+    stats[S_ORIENT_EXACT] += n_orient_exact
+    stats[S_INCIRCLE] += n_incircle
+    stats[S_INCIRCLE_EXACT] += n_incircle_exact
+    stats[S_FLIPS] += flips
+    stats[S_CREATED] += created + 2 * flips
+    return ntri, start
 
 
 @njit(cache=True)
@@ -232,7 +254,9 @@ def _first_triangle(pts, stats):
     if p1 < 0:
         return SINGLE_POINT, 0, 0, 0
     for i in range(p1 + 1, n):
-        o = _orient(pts, 0, p1, i, stats)
+        o, e = _orient(pts[0, 0], pts[0, 1], pts[p1, 0], pts[p1, 1], pts[i, 0], pts[i, 1])
+        stats[S_ORIENT] += 1
+        stats[S_ORIENT_EXACT] += e
         if o > 0.0:
             return OK, 0, p1, i
         if o < 0.0:
@@ -259,12 +283,14 @@ def delaunay_kernel(pts):
         return status, tv, tn, 0, dup_of, stats
     ntri = init_triangle(tv, tn, a, b, c)
     stats[S_CREATED] += 4
-    stack = np.empty(64, dtype=np.int32)
+    # each flip pushes two corners and pops one: the depth stays below the final degree of
+    # the new vertex plus four, so n + 8 entries never overflow
+    stack = np.empty(n + 8, dtype=np.int32)
     start = 0
     for p in range(1, n):
         if p == a or p == b or p == c:
             continue
-        ntri, start, stack = insert_vertex(pts, tv, tn, ntri, p, start, stack, stats, dup_of)
+        ntri, start = insert_vertex(pts, tv, tn, ntri, p, start, stack, stats, dup_of)
     return OK, tv, tn, ntri, dup_of, stats
 
 

@@ -39,7 +39,7 @@ def link(tn, c, d):
     tn[d] = c
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def flip(tv, tn, c):
     """Flip the edge opposite corner ``c`` = ``3*t + k``.
 
@@ -68,7 +68,7 @@ def flip(tv, tn, c):
     return j2
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def split_triangle(tv, tn, t, v, t1, t2):
     """Split triangle ``t = (v0, v1, v2)`` at a new vertex ``v`` into three.
 
@@ -98,7 +98,7 @@ def split_triangle(tv, tn, t, v, t1, t2):
     link(tn, 3 * t1, 3 * t2 + 1)
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def split_edge(tv, tn, c, v, t3, t4):
     """Split the edge opposite corner ``c`` = ``3*t + k`` at a new vertex ``v`` into four.
 

@@ -54,7 +54,7 @@ def _tiny(t):
     return t != 0.0 and abs(t) < TINY_A
 
 
-@njit(_SIG, cache=True)
+@njit(_SIG, cache=True, inline="always")
 def incircle_filtered(ax, ay, bx, by, cx, cy, dx, dy):
     """The double determinant if its sign is certified by the error bound, else NaN."""
     adx = ax - dx

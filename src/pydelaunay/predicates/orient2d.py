@@ -36,7 +36,7 @@ def _tiny(t, tiny):
     return t != 0.0 and abs(t) < tiny
 
 
-@njit(_SIG, cache=True)
+@njit(_SIG, cache=True, inline="always")
 def orient2d_filtered(ax, ay, bx, by, cx, cy):
     """The double determinant if its sign is certified by the error bound, else NaN."""
     acx = ax - cx

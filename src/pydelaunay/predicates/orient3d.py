@@ -51,7 +51,7 @@ def _tiny(t):
     return t != 0.0 and abs(t) < TINY_A
 
 
-@njit(_SIG, cache=True)
+@njit(_SIG, cache=True, inline="always")
 def orient3d_filtered(ax, ay, az, bx, by, bz, cx, cy, cz, dx, dy, dz):
     """The double determinant if its sign is certified by the error bound, else NaN."""
     adx = ax - dx

@@ -13,8 +13,10 @@
 //   node delaunator_bench.mjs FILE --serve     warm-up, {"ready": true, ...}; then one timed run
 //                                              per stdin line "run" -> {"ms"}; "quit" exits
 //   node delaunator_bench.mjs FILE --memory    no warm-up; {"baseline_kb", "peak_kb", ...}: the
-//                                              process's maxRSS after reading the file and after
-//                                              one run (process.resourceUsage, kilobytes)
+//                                              process's peak RSS after reading the file and
+//                                              after one run (VmHWM from /proc/self/status, kB;
+//                                              maxRSS where there is no /proc, which also counts
+//                                              the image node was forked from)
 import {readFileSync} from 'node:fs';
 import {createInterface} from 'node:readline';
 import {performance} from 'node:perf_hooks';
@@ -26,6 +28,14 @@ function load(path) {
     // why copy: a Buffer's byteOffset need not be 8-aligned, a Float64Array view requires it
     const aligned = buf.buffer.slice(buf.byteOffset, buf.byteOffset + buf.byteLength);
     return new Float64Array(aligned);
+}
+
+function peakKb() {
+    try {
+        const m = /VmHWM:\s+(\d+)/.exec(readFileSync('/proc/self/status', 'utf8'));
+        if (m) return [Number(m[1]), 'VmHWM'];
+    } catch (e) { /* not Linux */ }
+    return [process.resourceUsage().maxRSS, 'maxRSS'];
 }
 
 function gc() {
@@ -55,10 +65,10 @@ const coords = load(path);
 const n = coords.length / 2;
 
 if (mode === '--memory') {
-    const baseline = process.resourceUsage().maxRSS;
+    const [baseline, source] = peakKb();
     const d = new Delaunator(coords);
-    const peak = process.resourceUsage().maxRSS;
-    console.log(JSON.stringify({n, triangles: d.triangles.length / 3, baseline_kb: baseline, peak_kb: peak}));
+    const [peak] = peakKb();
+    console.log(JSON.stringify({n, triangles: d.triangles.length / 3, baseline_kb: baseline, peak_kb: peak, source}));
 } else if (mode === '--serve') {
     const warm = timeOnce(coords);
     console.log(JSON.stringify({ready: true, n, triangles: warm.triangles, warmup_ms: warm.ms}));

@@ -385,7 +385,8 @@ def jit_lines(jit):
             f"process wall {cold['process_wall_s']:.2f} s)",
             f"warm cache (same dir, median of {jit['warm_repeats']}): {warm['total_s']:.2f} s "
             f"(import {warm['import_s']:.2f} s + first call {warm['first_call_s']:.2f} s; "
-            f"process wall {warm['process_wall_s']:.2f} s)"]
+            f"process wall {warm['process_wall_s']:.2f} s; runs: "
+            + ", ".join(f"{w['total_s']:.2f}" for w in jit["warm_runs"]) + " s)"]
 
 
 # ---------------------------------------------------------------------------------------------
@@ -424,7 +425,8 @@ def main(argv=None):
     log(f"{env.get('cpu', '?')}, {env['cpus']} cpus, python {env['python']}, numpy "
         f"{env['numpy']}, numba {env.get('numba', '?')}, load {loadavg():.2f}")
     warm = ours.warm_up()
-    log(f"ours: JIT warm-up (compile or cache load, 1000 points) {warm:.2f} s, not timed below")
+    log(f"ours: import {ours.import_s:.2f} s + JIT warm-up call on 1000 points {warm:.2f} s "
+        "(compile or cache load), not timed below")
     log(f"repeats: {args.repeat or 'default (5 for n <= 1e5, 3 for 1e6, 1 above)'}; "
         "medians in seconds; ratio = ours / peer (< 1: ours faster)\n")
 
@@ -452,8 +454,8 @@ def main(argv=None):
             mem_rows = bench_memory(args, runners, log)
             mcols, mcells = memory_table(mem_rows, mem_names)
             log(text_table(mcols, mcells))
-            log("Δpeak = child's ru_maxrss after one call - before it (input, libraries and "
-                "compiled code already loaded); abs = the child's whole peak (os.wait4)")
+            log("Δpeak = the child's peak RSS (VmHWM) after one call - before it (input, "
+                "libraries and compiled code already loaded); abs = the child's whole peak")
 
     jit = None
     if not args.no_jit:
@@ -469,7 +471,7 @@ def main(argv=None):
     env["loadavg_end"] = loadavg()
     result = {"environment": env, "options": {k: v for k, v in vars(args).items()},
               "columns": cols, "rows": rows, "memory": mem_rows, "jit": jit,
-              "ours_warmup_s": warm, "skipped_peers": skipped, "mismatch": mismatch}
+              "ours_warmup_s": warm, "ours_import_s": ours.import_s, "skipped_peers": skipped, "mismatch": mismatch}
     if args.json:
         os.makedirs(os.path.dirname(os.path.abspath(args.json)), exist_ok=True)
         with open(args.json, "w") as fh:

@@ -78,11 +78,12 @@ if (mode === '--memory') {
         if (cmd === 'run') {
             console.log(JSON.stringify(timeOnce(coords)));
         } else if (cmd === 'quit') {
-            rl.close();
+            process.exit(0); // why: rl.close() leaves stdin referenced and node alive
         } else if (cmd) {
             console.log(JSON.stringify({error: `unknown command ${cmd}`}));
         }
     });
+    rl.on('close', () => process.exit(0)); // bench.py went away
 } else {
     const repeats = Number.parseInt(mode, 10);
     if (!(repeats > 0)) {

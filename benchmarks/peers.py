@@ -65,11 +65,15 @@ class _InProcess:
 class Ours(_InProcess):
     name, label = "ours", "pydelaunay"
 
+    import_s = None
+
     def available(self):
+        t0 = time.perf_counter()
         try:
             import pydelaunay  # noqa: F401
         except ImportError as exc:  # pragma: no cover - the benchmark's reason to exist
             return False, f"pydelaunay not importable: {exc}"
+        self.import_s = time.perf_counter() - t0  # why: numba loads cached kernels at import
         return True, ""
 
     def version(self):

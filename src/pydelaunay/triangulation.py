@@ -5,7 +5,7 @@ import numpy as np
 
 from .build.incremental import (ALL_COLLINEAR, OK, SINGLE_POINT, STAT_NAMES,
                                 delaunay_kernel, extract)
-from .build.order import insertion_order
+from .build.order import gather_rows, insertion_order
 from .mesh.validate import LEVELS, check_triangulation
 
 __all__ = ["Triangulation", "delaunay", "as_points"]
@@ -29,11 +29,10 @@ def as_points(points, name="points"):
         raise ValueError(f"{name} must be a rectangular (n, 2) array of numbers; the rows "
                          f"differ in length ({exc})") from None
     if arr.dtype == object:
-        try:
-            arr = arr.astype(np.float64)
-        except (TypeError, ValueError):
-            raise ValueError(f"{name} must contain only numbers; found "
-                             f"{_first_non_number(arr)}") from None
+        bad = _first_non_number(arr)
+        if bad is not None:
+            raise ValueError(f"{name} must contain only numbers; found {bad}")
+        arr = arr.astype(np.float64)
     if arr.dtype.kind not in "biuf":
         kind = {"c": "complex numbers", "U": "strings", "S": "bytes", "M": "datetimes",
                 "m": "timedeltas", "V": "structured records"}.get(arr.dtype.kind,
@@ -53,8 +52,9 @@ def as_points(points, name="points"):
     finite = np.isfinite(out)
     if not finite.all():
         row = int(np.nonzero(~finite.all(axis=1))[0][0])
-        raise ValueError(f"{name}[{row}] = ({out[row, 0]!r}, {out[row, 1]!r}) is not finite: "
-                         "NaN and infinite coordinates cannot be triangulated")
+        x, y = float(out[row, 0]), float(out[row, 1])
+        raise ValueError(f"{name}[{row}] = ({x!r}, {y!r}) is not finite: NaN and infinite "
+                         "coordinates cannot be triangulated")
     return out
 
 
@@ -62,7 +62,7 @@ def _first_non_number(arr):
     for idx, v in np.ndenumerate(arr):
         if not isinstance(v, numbers.Real):
             return f"{v!r} at index {idx}"
-    return "a value that is not a number"
+    return None
 
 
 class Triangulation:
@@ -254,7 +254,7 @@ def delaunay(points):
     pts = as_points(points)
     n = pts.shape[0]
     order = insertion_order(pts)
-    spts = np.ascontiguousarray(pts[order])
+    spts = gather_rows(pts, order)
     status, tv, tn, ntri, dup_of, counters = delaunay_kernel(spts)
     stats = {name: int(v) for name, v in zip(STAT_NAMES, counters)}
     if status in (SINGLE_POINT, ALL_COLLINEAR):
@@ -262,8 +262,11 @@ def delaunay(points):
     if status != OK:  # EMPTY cannot happen: as_points refuses empty input
         raise RuntimeError(f"internal error: kernel status {status}")
     triangles, neighbors, hull = extract(tv, tn, ntri, order.astype(np.int32))
+    if not stats["duplicates"]:
+        vertex_map = np.arange(n, dtype=np.int32)
+        return Triangulation(pts, triangles, neighbors, hull, vertex_map, 2, stats)
     vertex_map, smallest = _merge_duplicates(n, order, dup_of)
-    if stats["duplicates"] and np.any(smallest[triangles] != triangles):
+    if np.any(smallest[triangles] != triangles):
         triangles = smallest[triangles]
         hull = smallest[hull]
         start = int(np.argmin(hull))

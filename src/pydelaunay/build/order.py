@@ -73,11 +73,15 @@ def _splitmix64(z):
 
 @njit(cache=True)
 def brio_keys(points, seed):
-    """Sort keys ``(round << 32) | hilbert`` for every row of ``points`` (finite floats)."""
+    """Sort keys ``(round << 2 b) | hilbert_b`` (uint32) for every row of finite ``points``.
+
+    ``b`` levels of the Hilbert curve are kept below the round number so that the key fits
+    31 bits (three radix passes); returns the keys and the number of significant bits.
+    """
     n = points.shape[0]
-    keys = np.empty(n, dtype=np.uint64)
+    keys = np.empty(n, dtype=np.uint32)
     if n == 0:
-        return keys
+        return keys, 0
     xmin = points[0, 0]
     xmax = xmin
     ymin = points[0, 1]
@@ -85,14 +89,10 @@ def brio_keys(points, seed):
     for i in range(n):
         x = points[i, 0]
         y = points[i, 1]
-        if x < xmin:
-            xmin = x
-        if x > xmax:
-            xmax = x
-        if y < ymin:
-            ymin = y
-        if y > ymax:
-            ymax = y
+        xmin = min(xmin, x)
+        xmax = max(xmax, x)
+        ymin = min(ymin, y)
+        ymax = max(ymax, y)
     # one scale for both axes keeps the curve's cells square; the extent is computed
     # with halves so that a span of two huge values of opposite sign cannot overflow
     span = max(0.5 * xmax - 0.5 * xmin, 0.5 * ymax - 0.5 * ymin)
@@ -103,13 +103,18 @@ def brio_keys(points, seed):
     rounds = 1
     while (FIRST_ROUND_SIZE << rounds) < n and rounds < 30:
         rounds += 1
+    round_bits = 1
+    while (1 << round_bits) < rounds:
+        round_bits += 1
+    levels = min(HILBERT_BITS, (31 - round_bits) // 2)
+    drop = 2 * (HILBERT_BITS - levels)
     s = np.uint64(seed)
     for i in range(n):
         qx = int((0.5 * points[i, 0] - 0.5 * xmin) * scale)
         qy = int((0.5 * points[i, 1] - 0.5 * ymin) * scale)
         qx = min(max(qx, 0), (1 << HILBERT_BITS) - 1)
         qy = min(max(qy, 0), (1 << HILBERT_BITS) - 1)
-        h = _hilbert_index(qx, qy)
+        h = _hilbert_index(qx, qy) >> drop
         # trailing zeros of a hash: 0 with probability 1/2, 1 with 1/4, ...
         r = _splitmix64(s + np.uint64(i))
         tz = 0
@@ -117,44 +122,65 @@ def brio_keys(points, seed):
             r >>= np.uint64(1)
             tz += 1
         rnd = rounds - 1 - tz
-        keys[i] = (np.uint64(rnd) << np.uint64(32)) | np.uint64(h)
-    return keys
+        keys[i] = np.uint32((rnd << (2 * levels)) | h)
+    return keys, round_bits + 2 * levels
 
 
 @njit(cache=True)
-def radix_argsort(keys):
-    """Stable LSD radix argsort of uint64 keys; passes whose digit is constant are skipped."""
+def radix_argsort(keys, bits):
+    """Stable LSD radix argsort of uint32 ``keys`` < 2**bits.
+
+    Keys travel with their indices so that every pass reads sequentially; the histograms
+    of all passes are counted in one read.
+    """
     n = keys.shape[0]
     order = np.arange(n, dtype=np.int64)
-    if n < 2:
+    passes = (bits + RADIX_BITS - 1) // RADIX_BITS
+    if n < 2 or passes == 0:
         return order
-    kmax = np.uint64(0)
-    for i in range(n):
-        if keys[i] > kmax:
-            kmax = keys[i]
-    tmp = np.empty(n, dtype=np.int64)
     nb = 1 << RADIX_BITS
-    mask = np.uint64(nb - 1)
-    count = np.empty(nb + 1, dtype=np.int64)
-    shift = 0
-    while shift < 64 and (kmax >> np.uint64(shift)) != 0:
-        count[:] = 0
-        sh = np.uint64(shift)
+    mask = np.uint32(nb - 1)
+    count = np.zeros((passes, nb), dtype=np.int64)
+    for i in range(n):
+        k = keys[i]
+        for q in range(passes):
+            count[q, np.int64((k >> np.uint32(q * RADIX_BITS)) & mask)] += 1
+    k_in = keys.copy()
+    k_out = np.empty(n, dtype=np.uint32)
+    o_out = np.empty(n, dtype=np.int64)
+    for q in range(passes):
+        if count[q].max() == n:  # a constant digit needs no pass
+            continue
+        start = np.empty(nb, dtype=np.int64)
+        total = 0
+        for b in range(nb):
+            start[b] = total
+            total += count[q, b]
+        sh = np.uint32(q * RADIX_BITS)
         for i in range(n):
-            count[np.int64((keys[i] >> sh) & mask) + 1] += 1
-        if count.max() < n:  # a constant digit needs no pass
-            for b in range(nb):
-                count[b + 1] += count[b]
-            for i in range(n):
-                o = order[i]
-                b = np.int64((keys[o] >> sh) & mask)
-                tmp[count[b]] = o
-                count[b] += 1
-            order, tmp = tmp, order
-        shift += RADIX_BITS
+            k = k_in[i]
+            b = np.int64((k >> sh) & mask)
+            j = start[b]
+            start[b] = j + 1
+            k_out[j] = k
+            o_out[j] = order[i]
+        k_in, k_out = k_out, k_in
+        order, o_out = o_out, order
     return order
+
+
+@njit(cache=True)
+def gather_rows(points, order):
+    """``points[order]`` as a new C-contiguous array (numpy's fancy indexing is slower)."""
+    out = np.empty((order.shape[0], 2), dtype=np.float64)
+    for i in range(order.shape[0]):
+        j = order[i]
+        out[i, 0] = points[j, 0]
+        out[i, 1] = points[j, 1]
+    return out
 
 
 def insertion_order(points, seed=0x5EED):
     """Indices of ``points`` in BRIO/Hilbert order (a permutation, int64)."""
-    return radix_argsort(brio_keys(points, seed))
+    keys, bits = brio_keys(points, seed)
+    return radix_argsort(keys, bits)

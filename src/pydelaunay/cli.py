@@ -1,76 +1,154 @@
-"""The ``pydelaunay`` command line: a thin layer over the public API."""
+"""The ``pydelaunay`` command line: a thin layer over the public API (stdlib argparse only).
+
+Errors a user can fix (a malformed or missing file, a bad option combination, matplotlib
+missing for a .png) are reported as one ``pydelaunay: error: ...`` line on stderr with exit
+code 2; ``--debug`` shows the traceback instead.
+"""
 import argparse
 import json
+import os
 import pathlib
 import sys
 import time
 
 EPILOG = """\
 examples:
-  pydelaunay triangulate examples/spiral.node -o out/spiral --check
-      triangulate, verify with exact predicates, write out/spiral.{node,ele,neigh}
+  pydelaunay triangulate examples/sunflower.node -o out/sunflower --check
+      triangulate, verify with exact predicates, write out/sunflower.{node,ele,neigh}
+      (the .node keeps the input's attributes and boundary markers)
   pydelaunay triangulate points.npy --plot mesh.svg
-      write an SVG drawing (no matplotlib needed; .png needs pydelaunay[plot])
-  pydelaunay triangulate points.csv --edges -o mesh --json
-      also write mesh.edge; print a machine-readable summary
+      write an SVG drawing (no matplotlib needed; .png/.pdf need pydelaunay[plot])
+  pydelaunay triangulate points.csv -o mesh --edges --one-based --json
+      also write mesh.edge, number from 1 as Triangle does, print a JSON summary
 
 input formats: .node (Triangle), .npy, .csv, whitespace-separated text (x y per line)
+output: -o PREFIX writes PREFIX.node, PREFIX.ele, PREFIX.neigh (Triangle's formats); for
+  collinear input there are no triangles and PREFIX.edge holds the chain of segments instead
+--json keys: input, points, vertices, duplicates, triangles, edges, hull, dimension, stats,
+  check (with --check), written, seconds
 exit codes: 0 success, 1 check failed, 2 bad input or usage
 """
 
-PROGRESS_POINTS = 100_000   # above this many points, report each stage's time
+PROGRESS_POINTS = 100_000   # from this many points on, report each stage's time on stderr
+
+# What matplotlib's savefig writes (checked before triangulating, so that a typo in --plot
+# does not cost a long run).
+_SVG = ".svg"
+_MATPLOTLIB_FORMATS = (".png", ".pdf", ".ps", ".eps", ".jpg", ".jpeg", ".tif", ".tiff",
+                       ".webp", ".svgz", ".pgf", ".raw", ".rgba")
+_TRIANGLE_SUFFIXES = (".node", ".ele", ".neigh", ".edge")
 
 
 class _Reporter:
-    def __init__(self, quiet, always):
+    """Stage timing lines on stderr, for large inputs only and never with -q."""
+
+    def __init__(self, quiet):
         self.quiet = quiet
-        self.always = always
-        self.t0 = time.perf_counter()
+        self.enabled = False
+        self.t0 = self.last = time.perf_counter()
 
     def step(self, what):
-        if self.always and not self.quiet:
-            dt = time.perf_counter() - self.t0
-            print(f"[{dt:7.2f} s] {what}", file=sys.stderr, flush=True)
+        now = time.perf_counter()
+        if self.enabled and not self.quiet:
+            print(f"[{now - self.t0:7.2f} s] {what} ({now - self.last:.2f} s)",
+                  file=sys.stderr, flush=True)
+        self.last = now
 
 
-def _output_prefix(out):
-    p = pathlib.Path(out)
-    if p.suffix in (".node", ".ele", ".neigh", ".edge"):
+class UsageError(ValueError):
+    """A bad combination of options (exit code 2, like argparse's own errors)."""
+
+
+def _output_prefix(out, input_path):
+    """The path prefix for the Triangle files: ``-o DIR/`` (or an existing directory) means
+    DIR/<input stem>; a Triangle suffix on the prefix is dropped."""
+    text = os.fspath(out)
+    p = pathlib.Path(text)
+    if text.endswith(("/", os.sep)) or p.is_dir():
+        return p / pathlib.Path(input_path).stem
+    if p.suffix.lower() in _TRIANGLE_SUFFIXES:
         p = p.with_suffix("")
     return p
 
 
+def _check_options(args):
+    """Refuse option combinations that would silently do nothing or fail late."""
+    if not args.output:
+        alone = [flag for flag, on in (("--edges", args.edges),
+                                       ("--one-based", args.one_based)) if on]
+        if alone:
+            raise UsageError(f"{' and '.join(alone)} only affect{'s' if len(alone) == 1 else ''}"
+                             " the output files: add -o PREFIX")
+    if args.plot is not None:
+        suffix = pathlib.Path(args.plot).suffix.lower()
+        if suffix != _SVG and suffix not in _MATPLOTLIB_FORMATS:
+            shown = f"'{suffix}'" if suffix else "no suffix"
+            raise UsageError(f"--plot {args.plot}: {shown} is not a drawing format; use .svg "
+                             f"(built in) or one of {', '.join(_MATPLOTLIB_FORMATS[:3])}, ... "
+                             "(matplotlib)")
+        if suffix != _SVG:
+            from .plot import _need_matplotlib
+            _need_matplotlib()
+
+
+def _read_input(path):
+    """Points and, for a .node input, its attributes, markers and first index."""
+    from .io import read_node, read_points
+    if pathlib.Path(path).suffix.lower() == ".node":
+        node = read_node(path)
+        if node.points.shape[0] == 0:
+            from .io import FormatError
+            raise FormatError("no points: the file holds none", os.fspath(path))
+        return node.points, node
+    return read_points(path), None
+
+
 def _triangulate(args):
     from . import delaunay
-    from .io import read_points, write_edge, write_ele, write_neigh, write_node
-    t_start = time.perf_counter()
-    points = read_points(args.input)
-    rep = _Reporter(args.quiet, points.shape[0] >= PROGRESS_POINTS)
-    rep.step(f"read {points.shape[0]:,} points from {args.input}")
+    from .io import write_edge, write_ele, write_neigh, write_node
+    _check_options(args)
+    rep = _Reporter(args.quiet)
+    t_start = rep.t0
+    prefix = None
+    if args.output:
+        prefix = _output_prefix(args.output, args.input)
+        node_out = prefix.with_name(prefix.name + ".node")
+        if node_out.exists() and node_out.resolve() == pathlib.Path(args.input).resolve():
+            raise UsageError(f"-o {args.output} would overwrite the input {args.input}; "
+                             "choose another prefix")
+    points, node = _read_input(args.input)
+    n = points.shape[0]
+    rep.enabled = n >= PROGRESS_POINTS
+    rep.step(f"read {n:,} points from {args.input}")
     tri = delaunay(points)
     rep.step(f"triangulated: {tri.triangles.shape[0]:,} triangles")
     summary = {
-        "input": str(args.input), "points": int(points.shape[0]),
-        "vertices": int(points.shape[0] - tri.duplicates.size),
+        "input": str(args.input), "points": int(n),
+        "vertices": int(n - tri.duplicates.size),
         "duplicates": int(tri.duplicates.size), "triangles": int(tri.triangles.shape[0]),
-        "hull": int(tri.hull.size), "dimension": tri.dimension, "stats": tri.stats,
+        "edges": int(tri.edges.shape[0]), "hull": int(tri.hull.size),
+        "dimension": int(tri.dimension), "stats": tri.stats,
     }
     status = 0
+    check_message = None
     if args.check:
         from .mesh.validate import CheckError
         try:
             tri.check()
             summary["check"] = "passed"
         except CheckError as exc:
-            summary["check"] = str(exc)
+            check_message = str(exc)
+            summary["check"] = check_message
             status = 1
-        rep.step(f"check {summary['check']}")
+        rep.step("check passed" if status == 0 else "check FAILED")
     written = []
-    if args.output:
-        prefix = _output_prefix(args.output)
+    if prefix is not None:
         prefix.parent.mkdir(parents=True, exist_ok=True)
         base = 1 if args.one_based else 0
-        files = [(".node", lambda f: write_node(f, points, first_index=base))]
+        attributes = node.attributes if node is not None and node.attributes.shape[1] else None
+        markers = node.markers if node is not None else None
+        files = [(".node", lambda f: write_node(f, points, attributes, markers,
+                                                first_index=base))]
         if tri.dimension == 2:
             files += [(".ele", lambda f: write_ele(f, tri.triangles, first_index=base)),
                       (".neigh", lambda f: write_neigh(f, tri.neighbors, first_index=base))]
@@ -83,7 +161,9 @@ def _triangulate(args):
         rep.step("wrote " + ", ".join(written))
     if args.plot:
         plot_path = pathlib.Path(args.plot)
-        if plot_path.suffix.lower() == ".svg":
+        if plot_path.parent != pathlib.Path("."):
+            plot_path.parent.mkdir(parents=True, exist_ok=True)
+        if plot_path.suffix.lower() == _SVG:
             tri.to_svg(plot_path)
         else:
             from .plot import save_plot
@@ -92,15 +172,18 @@ def _triangulate(args):
         rep.step(f"plotted {plot_path}")
     summary["written"] = written
     summary["seconds"] = round(time.perf_counter() - t_start, 4)
+    if check_message is not None:
+        print(f"pydelaunay: {check_message}", file=sys.stderr)
     if args.json:
         print(json.dumps(summary, indent=2))
     elif not args.quiet:
         line = (f"{summary['vertices']:,} vertices, {summary['triangles']:,} triangles, "
-                f"hull {summary['hull']}, dimension {tri.dimension}")
+                f"{summary['edges']:,} edges, hull {summary['hull']}, "
+                f"dimension {tri.dimension}")
         if summary["duplicates"]:
             line += f"; {summary['duplicates']} duplicate points merged"
         if args.check:
-            line += f"; check {summary['check']}"
+            line += "; check passed" if status == 0 else "; CHECK FAILED"
         print(line)
         for w in written:
             print(f"wrote {w}")
@@ -114,11 +197,15 @@ def build_parser():
     parser.add_argument("--version", action="store_true", help="print the version and exit")
     parser.add_argument("--debug", action="store_true",
                         help="show tracebacks instead of one-line errors")
-    sub = parser.add_subparsers(dest="command")
+    sub = parser.add_subparsers(dest="command", title="commands", metavar="COMMAND")
     tp = sub.add_parser("triangulate", help="Delaunay triangulation of a point file",
+                        description="Delaunay triangulation of a point file, written in "
+                                    "Triangle's formats.",
                         epilog=EPILOG, formatter_class=argparse.RawDescriptionHelpFormatter)
     tp.add_argument("input", help="point file: .node, .npy, .csv or whitespace text")
-    tp.add_argument("-o", "--output", help="output prefix: writes PREFIX.node/.ele/.neigh")
+    tp.add_argument("-o", "--output", metavar="PREFIX",
+                    help="write PREFIX.node/.ele/.neigh (PREFIX may be DIR/ to use the input's "
+                         "name)")
     tp.add_argument("--edges", action="store_true", help="also write PREFIX.edge")
     tp.add_argument("--one-based", action="store_true",
                     help="number vertices and triangles from 1 in the output files")
@@ -126,8 +213,14 @@ def build_parser():
                     help="verify the result with exact predicates (exit 1 if it fails)")
     tp.add_argument("--plot", metavar="FILE",
                     help="draw the triangulation: .svg (built in) or .png/.pdf (matplotlib)")
-    tp.add_argument("--json", action="store_true", help="print a JSON summary")
-    tp.add_argument("-q", "--quiet", action="store_true", help="print nothing but errors")
+    tp.add_argument("--json", action="store_true",
+                    help="print a JSON summary on stdout instead of the text one")
+    tp.add_argument("-q", "--quiet", action="store_true",
+                    help="no summary or progress lines (errors and --json still print)")
+    # Accepted after the command too; a separate dest so that the subparser's default does
+    # not overwrite a --debug given before the command.
+    tp.add_argument("--debug", dest="debug_command", action="store_true",
+                    help="show tracebacks instead of one-line errors")
     tp.set_defaults(run=_triangulate)
     return parser
 
@@ -140,15 +233,24 @@ def main(argv=None):
         print(f"pydelaunay {__version__}")
         return 0
     if not getattr(args, "run", None):
-        parser.print_help()
+        parser.print_help(sys.stderr)
         return 2
+    debug = args.debug or getattr(args, "debug_command", False)
     try:
         return args.run(args)
     except (ValueError, OSError, ImportError) as exc:
-        if args.debug:
+        if debug:
             raise
-        print(f"pydelaunay: error: {exc}", file=sys.stderr)
+        message = str(exc)
+        if isinstance(exc, OSError) and exc.filename is not None and exc.strerror:
+            message = f"{exc.filename}: {exc.strerror}"
+        print(f"pydelaunay: error: {message}", file=sys.stderr)
         return 2
+    except KeyboardInterrupt:
+        if debug:
+            raise
+        print("pydelaunay: interrupted", file=sys.stderr)
+        return 130
 
 
 if __name__ == "__main__":

@@ -32,8 +32,8 @@ def plot_triangulation(tri, ax=None, *, color="#1f5fa8", linewidth=0.6, show_poi
     if show_points is None:
         show_points = distinct.size <= 2000
     if show_points:
-        ax.scatter(p[distinct, 0], p[distinct, 1], s=point_size or 8, color=point_color,
-                   zorder=3)
+        ax.scatter(p[distinct, 0], p[distinct, 1], s=8 if point_size is None else point_size,
+                   color=point_color, zorder=3)
     ax.set_aspect("equal")
     ax.autoscale_view()
     ax.set_title(f"{distinct.size} vertices, {tri.triangles.shape[0]} triangles")

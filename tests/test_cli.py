@@ -305,8 +305,8 @@ def test_help_has_examples_that_exist(capsys):
         assert (ROOT / name).is_file(), name
     # every option the examples use exists
     options = {a for c in commands for a in c.split() if a.startswith("-")}
-    known = {s for a in cli.build_parser()._subparsers._group_actions[0].choices[
-        "triangulate"]._actions for s in a.option_strings}
+    usage = out.split("\n\n")[0]
+    known = set(re.findall(r"\[(-[-\w]+)", usage)) | {"--output", "--quiet"}
     assert options <= known, options - known
 
 

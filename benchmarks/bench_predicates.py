@@ -6,15 +6,22 @@ Inputs: random points in the unit square (the filter decides), a 2^-43-spaced gr
 (0.5, 0.5) and integer points on x^2 + y^2 = 325 (the exact path, differences exact), points on a
 line or circle with inexact differences (the exact path with tails), and a mix of 1e-300 and 1
 (the big-integer fallback).
+
+``python benchmarks/bench_predicates.py degenerate`` runs only the inputs the Delaunay kernel sends
+to the exact path: integer-grid cells (exact zeros), consecutive quadruples of points on a rounded
+circle (cos, sin of 2 pi k / 10^6), and random near-degenerate quadruples (points on a random
+circle moved by a few ulps), through incircle_exact, incircle, incircle_perturbed and
+orient2d_exact.
 """
+import sys
 import time
 
 import numpy as np
 from numba import njit
 
 from pydelaunay.predicates import (incircle, incircle_exact, incircle_fast, incircle_filtered,
-                                   orient2d, orient2d_exact, orient2d_fast, orient2d_filtered,
-                                   orient3d_exact, orient3d_filtered)
+                                   incircle_perturbed, orient2d, orient2d_exact, orient2d_fast,
+                                   orient2d_filtered, orient3d_exact, orient3d_filtered)
 
 
 def _make_loop(f, k):
@@ -63,6 +70,41 @@ def inputs(k, rng, n):
             "inexact diffs": tails, "bignum (1e-300 & 1)": mixed}
 
 
+def degenerate_inputs(rng, n):
+    """(label, (n, 8) array) for the inputs of the Delaunay kernel's exact path."""
+    i = rng.integers(0, 1000, n).astype(float)
+    j = rng.integers(0, 1000, n).astype(float)
+    cells = np.column_stack([i, j, i + 1, j, i + 1, j + 1, i, j + 1])
+    # the same cells with the fourth point moved to a neighbour: nonzero, tiny determinants
+    near = cells.copy()
+    near[:, 6] += rng.integers(-1, 2, n)
+    near[:, 7] += rng.integers(0, 2, n)
+    k = rng.integers(0, 10 ** 6, n)
+    t = (2.0 * np.pi / 10 ** 6) * (k[:, None] + np.arange(4)[None, :])
+    circle = np.empty((n, 8))
+    circle[:, 0::2] = np.cos(t)
+    circle[:, 1::2] = np.sin(t)
+    th = rng.uniform(0, 2 * np.pi, (n, 4))
+    r = 10.0 ** rng.uniform(-3, 3, (n, 1))
+    c = rng.uniform(-10, 10, (n, 2))
+    noisy = np.empty((n, 8))
+    noisy[:, 0::2] = c[:, :1] + r * np.cos(th)
+    noisy[:, 1::2] = c[:, 1:] + r * np.sin(th)
+    noisy[:, 0::2] = np.nextafter(noisy[:, 0::2], np.where(rng.random((n, 4)) < 0.5, -1, 1) * np.inf)
+    return [("grid cells (zeros)", cells), ("grid near-cells", near),
+            ("rounded circle 1e6", circle), ("random near-degenerate", noisy)]
+
+
+def degenerate(n=200_000):
+    rng = np.random.default_rng(1)
+    for label, pts in degenerate_inputs(rng, n):
+        for f in (incircle_exact, incircle, incircle_perturbed):
+            print(f"{f.__name__:18s} {label:24s} {rate(f, pts) / 1e6:9.3f} M calls/s")
+        print(f"{'orient2d_exact':18s} {label:24s} {rate(orient2d_exact, pts[:, :6]) / 1e6:9.3f}"
+              " M calls/s")
+        print()
+
+
 def main():
     rng = np.random.default_rng(0)
     n = 200_000
@@ -82,4 +124,7 @@ def main():
 
 
 if __name__ == "__main__":
-    main()
+    if sys.argv[1:] == ["degenerate"]:
+        degenerate()
+    else:
+        main()

@@ -10,6 +10,7 @@ rescaling (see ``_scaling.py``); sums never lose bits, even among denormals.
 
 Never compile this module with ``fastmath``: re-association destroys ``two_sum``.
 """
+from llvmlite import ir
 from numba import njit, types
 from numba.extending import intrinsic
 
@@ -21,6 +22,46 @@ def fma(typingctx, a, b, c):
 
     def codegen(context, builder, signature, args):
         return builder.fma(*args)
+
+    return sig, codegen
+
+
+@intrinsic
+def float_bits(typingctx, x):
+    """The IEEE-754 bit pattern of a float64 as an int64."""
+    sig = types.int64(types.float64)
+
+    def codegen(context, builder, signature, args):
+        return builder.bitcast(args[0], ir.IntType(64))
+
+    return sig, codegen
+
+
+@njit(cache=True, inline="always")
+def binade(m):
+    """E with 2^(E-1) <= m < 2^E for a positive normal double m; -2000 for zero or a denormal,
+    +2000 for inf or NaN (callers compare E with a range)."""
+    field = (float_bits(m) >> 52) & 0x7FF
+    if field == 0:
+        return -2000
+    if field == 0x7FF:
+        return 2000
+    return field - 1022
+
+
+@njit(cache=True, inline="always")
+def pow2(k):
+    """2^k as a double for -1022 <= k <= 1023 (exact; from the bit pattern, no libm call)."""
+    return ldexp_bits((k + 1023) << 52)
+
+
+@intrinsic
+def ldexp_bits(typingctx, i):
+    """The float64 whose bit pattern is the int64 i."""
+    sig = types.float64(types.int64)
+
+    def codegen(context, builder, signature, args):
+        return builder.bitcast(args[0], ir.DoubleType())
 
     return sig, codegen
 

@@ -8,10 +8,20 @@ positive when d lies strictly inside the circle through a, b, c taken counter-cl
 inside when a, b, c are clockwise), zero when the four points are cocircular (or a, b, c collinear
 and d on their line).
 
-Shewchuk (1997), section 4: a floating-point filter (stage A), then exact evaluation with
-expansion arithmetic (cheaper when the differences are exact doubles, as on grids and exactly
-cocircular input); beyond its safe range (``_scaling.py``) exact big integers.  Only the sign of a
-returned value is meaningful.
+Shewchuk (1997), section 4: a floating-point filter (stage A), then the exact path
+``incircle_exact``, which tries, in order,
+
+1. the *small dyadic* path (``_dyadic``): when the six differences are exact doubles that are
+   integer multiples of one power of two 2^g and below 2^(g+12), the plain double evaluation is
+   exact (integer grids, exactly cocircular grid points: exact zeros at ~100M calls/s);
+2. stage B (``_stage_b``): the determinant of the rounded differences from error-free products
+   and a compensated sum, plus the first-order tail terms (Shewchuk's stage C), with a rigorous
+   error bound of order eps^2 times the permanent: decides near-degenerate input whose
+   determinant is not (nearly) an exact zero;
+3. exact expansion arithmetic (cheaper when the differences are exact doubles), and beyond its
+   safe range (``_scaling.py``) exact big integers.
+
+Only the sign of a returned value is meaningful.
 """
 import math
 
@@ -19,12 +29,12 @@ import numpy as np
 from numba import njit
 
 from . import _bignum as bn
-from ._arith import (cross_expansion, diff_expansion, expansion_negate, expansion_product,
-                     expansion_scale, expansion_sum, expansion_top, two_sum)
+from ._arith import (binade, cross_expansion, diff_expansion, expansion_negate,
+                     expansion_product, expansion_scale, expansion_sum, expansion_top, pow2,
+                     two_product, two_sum)
 from ._scaling import (ALL_ZERO, BIGNUM, G_MIN_4, M_MAX_4, NOT_FINITE, RESCALE,
                        choose_scale)
 
-_SIG = "float64(" + ", ".join(["float64"] * 8) + ")"  # one compiled version; ints convert
 _EPS = 2.0 ** -53
 ERRBOUND_A = (10.0 + 96.0 * _EPS) * _EPS
 # Nonzero differences of at least 2^-240 keep every product in the filter normal: squares and
@@ -33,9 +43,11 @@ ERRBOUND_A = (10.0 + 96.0 * _EPS) * _EPS
 TINY_A = 2.0 ** -240
 
 
-@njit(_SIG, cache=True)
+@njit(cache=True)
 def incircle_fast(ax, ay, bx, by, cx, cy, dx, dy):
     """Plain double evaluation: fast, not robust."""
+    ax, ay, bx, by = float(ax), float(ay), float(bx), float(by)
+    cx, cy, dx, dy = float(cx), float(cy), float(dx), float(dy)
     adx = ax - dx
     ady = ay - dy
     bdx = bx - dx
@@ -54,9 +66,11 @@ def _tiny(t):
     return t != 0.0 and abs(t) < TINY_A
 
 
-@njit(_SIG, cache=True, inline="always")
+@njit(cache=True, inline="always")
 def incircle_filtered(ax, ay, bx, by, cx, cy, dx, dy):
     """The double determinant if its sign is certified by the error bound, else NaN."""
+    ax, ay, bx, by = float(ax), float(ay), float(bx), float(by)
+    cx, cy, dx, dy = float(cx), float(cy), float(dx), float(dy)
     adx = ax - dx
     ady = ay - dy
     bdx = bx - dx
@@ -81,6 +95,127 @@ def incircle_filtered(ax, ay, bx, by, cx, cy, dx, dy):
         if not (_tiny(adx) or _tiny(ady) or _tiny(bdx) or _tiny(bdy) or _tiny(cdx)
                 or _tiny(cdy)):
             return det
+    return math.nan
+
+
+# --- the small dyadic path -----------------------------------------------------------------------
+#
+# Let the six differences be exact doubles (two_sum tails zero), m the largest magnitude,
+# 2^(E-1) <= m < 2^E, and g = E - 12.  If every difference d is an integer multiple of 2^g, the
+# integers x = d 2^-g satisfy |x| < 2^12, so
+#     x^2 < 2^24,  lift = x^2 + y^2 < 2^25,  a product of two x < 2^24,  a minor < 2^25,
+#     a term lift * minor < 2^50,  and the sum of the three terms < 3 * 2^50 < 2^52.
+# Every intermediate is an integer below 2^53, hence a double, and every operation is exact: the
+# double evaluation of the x's *is* the determinant (times 2^-4g > 0), including an exact 0.
+# x = d * 2^(12-E) is computed exactly unless it underflows, and then it is not a nonzero
+# integer: the test "x is an integer, and nonzero unless d is" cannot be fooled.  E is limited to
+# [-256, 254] only so that 2^(12-E) is a normal double (the x's themselves never overflow).
+DYADIC_BITS_4 = 12
+
+
+@njit(cache=True)
+def _dyadic(adx, ady, bdx, bdy, cdx, cdy):
+    """The exact determinant (times 2^-4g) when the condition above holds, else NaN."""
+    m = max(abs(adx), abs(ady), abs(bdx), abs(bdy), abs(cdx), abs(cdy))
+    if m == 0.0:
+        return 0.0
+    e = binade(m)
+    if e < -256 or e > 254:
+        return math.nan
+    f = pow2(DYADIC_BITS_4 - e)
+    ax = adx * f
+    ay = ady * f
+    bx = bdx * f
+    by = bdy * f
+    cx = cdx * f
+    cy = cdy * f
+    if not (_is_int(ax, adx) and _is_int(ay, ady) and _is_int(bx, bdx) and _is_int(by, bdy)
+            and _is_int(cx, cdx) and _is_int(cy, cdy)):
+        return math.nan
+    return ((ax * ax + ay * ay) * (bx * cy - cx * by) + (bx * bx + by * by) * (cx * ay - ax * cy)
+            + (cx * cx + cy * cy) * (ax * by - bx * ay))
+
+
+@njit(cache=True, inline="always")
+def _is_int(x, d):
+    """x = d * 2^k is an integer and did not underflow to 0 (see the derivation above)."""
+    return x == math.floor(x) and (x != 0.0 or d == 0.0)
+
+
+# --- stage B: compensated evaluation with a rigorous bound -------------------------------------
+#
+# Inputs: heads h (the rounded differences) and tails t (h + t exact, |t| <= eps |h|, eps = 2^-53),
+# every input in the degree-4 safe range of _scaling.py (so every product has relative error
+# <= eps or is exact, and nothing overflows).  det(h) is a sum of 12 monomials
+# u^2 * (+-v w); each is formed from two error-free products sq = p + pe, pr = q + qe as
+# r + re (two_product(p, q)) + lo with lo = re + (p qe + pe q) (dropping pe qe <= eps^2 |r|).
+# The r's are summed with two_sum, their errors e_k and the lo's go into `small`, and so do the
+# first-order tail terms T1 (Shewchuk's stage C formula).  With P = sum |r_k| (the permanent):
+#   monomials: dropped pe qe and the rounding of lo: <= 5.01 eps^2 P
+#   small: <= 25 terms of total magnitude <= (11 + 1 + 4) eps P, rounded: <= 400.1 eps^2 P
+#   T1: depth-7 evaluation of first-order terms of magnitude <= 4 eps P: <= 28.1 eps^2 P
+#   terms with two or more tails: <= ((1 + eps)^4 - 1 - 4 eps) P <= 6.01 eps^2 P
+#   the final addition: <= eps |est|.
+# So |det - est| <= eps |est| + 440 eps^2 P (P itself rounded by <= 15 eps), and
+# ERRBOUND_B = 2^-96 = 1024 eps^2 leaves a factor two.  The bound must not underflow: P >= 2^-900.
+ERRBOUND_B = 1024.0 * _EPS * _EPS
+PERM_MIN_B = 2.0 ** -900
+
+
+@njit(cache=True)
+def _monomial(s, small, perm, p, pe, q, qe):
+    """Add (p + pe) * (q + qe) into the compensated sum (s, small) and |p q| into perm."""
+    r, re = two_product(p, q)
+    lo = re + (p * qe + pe * q)
+    s, e = two_sum(s, r)
+    return s, small + (e + lo), perm + abs(r)
+
+
+@njit(cache=True)
+def _stage_b(ax, ay, bx, by, cx, cy, axt, ayt, bxt, byt, cxt, cyt):
+    """A certified approximation of the determinant (heads ax.., tails axt..), or NaN."""
+    axx, axx_e = two_product(ax, ax)
+    ayy, ayy_e = two_product(ay, ay)
+    bxx, bxx_e = two_product(bx, bx)
+    byy, byy_e = two_product(by, by)
+    cxx, cxx_e = two_product(cx, cx)
+    cyy, cyy_e = two_product(cy, cy)
+    bxcy, bxcy_e = two_product(bx, cy)
+    bycx, bycx_e = two_product(by, cx)
+    cxay, cxay_e = two_product(cx, ay)
+    cyax, cyax_e = two_product(cy, ax)
+    axby, axby_e = two_product(ax, by)
+    aybx, aybx_e = two_product(ay, bx)
+    s, small, perm = 0.0, 0.0, 0.0
+    s, small, perm = _monomial(s, small, perm, axx, axx_e, bxcy, bxcy_e)
+    s, small, perm = _monomial(s, small, perm, axx, axx_e, -bycx, -bycx_e)
+    s, small, perm = _monomial(s, small, perm, ayy, ayy_e, bxcy, bxcy_e)
+    s, small, perm = _monomial(s, small, perm, ayy, ayy_e, -bycx, -bycx_e)
+    s, small, perm = _monomial(s, small, perm, bxx, bxx_e, cxay, cxay_e)
+    s, small, perm = _monomial(s, small, perm, bxx, bxx_e, -cyax, -cyax_e)
+    s, small, perm = _monomial(s, small, perm, byy, byy_e, cxay, cxay_e)
+    s, small, perm = _monomial(s, small, perm, byy, byy_e, -cyax, -cyax_e)
+    s, small, perm = _monomial(s, small, perm, cxx, cxx_e, axby, axby_e)
+    s, small, perm = _monomial(s, small, perm, cxx, cxx_e, -aybx, -aybx_e)
+    s, small, perm = _monomial(s, small, perm, cyy, cyy_e, axby, axby_e)
+    s, small, perm = _monomial(s, small, perm, cyy, cyy_e, -aybx, -aybx_e)
+    if not perm >= PERM_MIN_B:
+        return math.nan
+    if axt != 0.0 or ayt != 0.0 or bxt != 0.0 or byt != 0.0 or cxt != 0.0 or cyt != 0.0:
+        alift = axx + ayy
+        blift = bxx + byy
+        clift = cxx + cyy
+        t1 = (alift * ((bx * cyt + cy * bxt) - (by * cxt + cx * byt))
+              + 2.0 * (ax * axt + ay * ayt) * (bxcy - bycx))
+        t1 += (blift * ((cx * ayt + ay * cxt) - (cy * axt + ax * cyt))
+               + 2.0 * (bx * bxt + by * byt) * (cxay - cyax))
+        t1 += (clift * ((ax * byt + by * axt) - (ay * bxt + bx * ayt))
+               + 2.0 * (cx * cxt + cy * cyt) * (axby - aybx))
+        small += t1
+    est = s + small
+    errbound = 2.0 * _EPS * abs(est) + ERRBOUND_B * perm
+    if est > errbound or -est > errbound:
+        return est
     return math.nan
 
 
@@ -145,13 +280,17 @@ def _exact_differences(adx, ady, bdx, bdy, cdx, cdy):
 
 @njit(cache=True)
 def _expansion(ax, ay, bx, by, cx, cy, dx, dy):
-    """Exact sign by expansion arithmetic; inputs must lie in the degree-4 safe range."""
+    """Exact sign by stage B, then expansion arithmetic; inputs must lie in the degree-4 safe
+    range."""
     h0, t0 = two_sum(ax, -dx)
     h1, t1 = two_sum(ay, -dy)
     h2, t2 = two_sum(bx, -dx)
     h3, t3 = two_sum(by, -dy)
     h4, t4 = two_sum(cx, -dx)
     h5, t5 = two_sum(cy, -dy)
+    det = _stage_b(h0, h1, h2, h3, h4, h5, t0, t1, t2, t3, t4, t5)
+    if det == det:
+        return det
     if t0 == 0.0 and t1 == 0.0 and t2 == 0.0 and t3 == 0.0 and t4 == 0.0 and t5 == 0.0:
         return _exact_differences(h0, h1, h2, h3, h4, h5)
     # Some difference has a tail: each difference becomes a two-component expansion.
@@ -217,9 +356,22 @@ def _bignum(ax, ay, bx, by, cx, cy, dx, dy):
     return float(bn.sign(total))
 
 
-@njit(_SIG, cache=True)
+@njit(cache=True)
 def incircle_exact(ax, ay, bx, by, cx, cy, dx, dy):
     """Exact sign for every finite input; no filter needed in front.  NaN for inf/NaN input."""
+    ax, ay, bx, by = float(ax), float(ay), float(bx), float(by)
+    cx, cy, dx, dy = float(cx), float(cy), float(dx), float(dy)
+    h0, t0 = two_sum(ax, -dx)
+    h1, t1 = two_sum(ay, -dy)
+    h2, t2 = two_sum(bx, -dx)
+    h3, t3 = two_sum(by, -dy)
+    h4, t4 = two_sum(cx, -dx)
+    h5, t5 = two_sum(cy, -dy)
+    if t0 == 0.0 and t1 == 0.0 and t2 == 0.0 and t3 == 0.0 and t4 == 0.0 and t5 == 0.0:
+        # (inf and NaN inputs give NaN tails and never come here)
+        det = _dyadic(h0, h1, h2, h3, h4, h5)
+        if det == det:
+            return det
     status, k = choose_scale((ax, ay, bx, by, cx, cy, dx, dy), G_MIN_4, M_MAX_4)
     if status == RESCALE:
         ax = math.ldexp(ax, k)
@@ -239,13 +391,15 @@ def incircle_exact(ax, ay, bx, by, cx, cy, dx, dy):
     return _expansion(ax, ay, bx, by, cx, cy, dx, dy)
 
 
-@njit(_SIG, cache=True)
+@njit(cache=True)
 def incircle(ax, ay, bx, by, cx, cy, dx, dy):
     """Sign of the incircle determinant (see the module docstring): > 0 when d is strictly
     inside the circle through counter-clockwise a, b, c; exact for every finite double input.
 
     Returns a float whose sign is the answer; its magnitude is only an estimate.
     """
+    ax, ay, bx, by = float(ax), float(ay), float(bx), float(by)
+    cx, cy, dx, dy = float(cx), float(cy), float(dx), float(dy)
     det = incircle_filtered(ax, ay, bx, by, cx, cy, dx, dy)
     if det == det:
         return det

@@ -1,7 +1,10 @@
 """orient2d: the sign of det[[ax-cx, ay-cy], [bx-cx, by-cy]], positive for a, b, c counter-clockwise.
 
-Shewchuk (1997), section 4: a floating-point filter (stage A), then exact evaluation with
-expansion arithmetic; beyond the range where that is exact (``_scaling.py``), exact big integers.
+Shewchuk (1997), section 4: a floating-point filter (stage A), then the exact path: a small
+dyadic path (exact differences that are multiples of 2^g below 2^(g+26): the double evaluation is
+exact), stage B (the error-free products of the rounded differences plus the first-order tail
+terms, with an eps^2 error bound), exact expansion arithmetic, and beyond the range where that is
+exact (``_scaling.py``), exact big integers.
 Only the sign of a returned value is meaningful (its magnitude is at most a rough estimate).
 """
 import math
@@ -11,11 +14,10 @@ from numba import njit
 
 from . import _bignum as bn
 from ._arith import (diff_expansion, expansion_negate, expansion_product, expansion_sum,
-                     expansion_top, two_product, two_sum)
+                     expansion_top, two_product, two_sum, binade, pow2)
 from ._scaling import (ALL_ZERO, BIGNUM, G_MIN_2, M_MAX_2, NOT_FINITE, RESCALE,
                        choose_scale)
 
-_SIG = "float64(" + ", ".join(["float64"] * 6) + ")"  # one compiled version; ints convert
 _EPS = 2.0 ** -53
 ERRBOUND_A = (3.0 + 16.0 * _EPS) * _EPS
 # Stage A's bound assumes every product has relative error <= eps.  Nonzero differences of at
@@ -24,9 +26,10 @@ ERRBOUND_A = (3.0 + 16.0 * _EPS) * _EPS
 TINY_A = 2.0 ** -480
 
 
-@njit(_SIG, cache=True)
+@njit(cache=True)
 def orient2d_fast(ax, ay, bx, by, cx, cy):
     """Plain double evaluation: fast, not robust."""
+    ax, ay, bx, by, cx, cy = float(ax), float(ay), float(bx), float(by), float(cx), float(cy)
     return (ax - cx) * (by - cy) - (ay - cy) * (bx - cx)
 
 
@@ -36,9 +39,10 @@ def _tiny(t, tiny):
     return t != 0.0 and abs(t) < tiny
 
 
-@njit(_SIG, cache=True, inline="always")
+@njit(cache=True, inline="always")
 def orient2d_filtered(ax, ay, bx, by, cx, cy):
     """The double determinant if its sign is certified by the error bound, else NaN."""
+    ax, ay, bx, by, cx, cy = float(ax), float(ay), float(bx), float(by), float(cx), float(cy)
     acx = ax - cx
     bcx = bx - cx
     acy = ay - cy
@@ -73,6 +77,68 @@ def _exact_differences(acx, bcx, acy, bcy):
     return h0
 
 
+# Small dyadic path.  Exact differences, m the largest magnitude, 2^(E-1) <= m < 2^E, g = E - 26:
+# if each difference is an integer multiple of 2^g, the integers x = d 2^-g have |x| < 2^26, the
+# two products are integers below 2^52 and their difference is below 2^53: all exact doubles, so
+# the double evaluation is the determinant (times 2^-2g), exact zeros included.  The scaled x is
+# exact unless it underflows, and then it is not a nonzero integer (see incircle.py).
+DYADIC_BITS_2 = 26
+
+
+@njit(cache=True)
+def _dyadic(acx, bcx, acy, bcy):
+    """The exact determinant (times 2^-2g) when the condition above holds, else NaN."""
+    m = max(abs(acx), abs(bcx), abs(acy), abs(bcy))
+    if m == 0.0:
+        return 0.0
+    e = binade(m)
+    if e < -500 or e > 500:
+        return math.nan
+    f = pow2(DYADIC_BITS_2 - e)
+    ax = acx * f
+    bx = bcx * f
+    ay = acy * f
+    by = bcy * f
+    if not (_is_int(ax, acx) and _is_int(bx, bcx) and _is_int(ay, acy) and _is_int(by, bcy)):
+        return math.nan
+    return ax * by - ay * bx
+
+
+@njit(cache=True, inline="always")
+def _is_int(x, d):
+    return x == math.floor(x) and (x != 0.0 or d == 0.0)
+
+
+# Stage B.  det = (h + t) cross products, h the rounded differences, |t| <= eps |h|.  With
+# p + pe = acx bcy and q + qe = acy bcx (error-free), x + xe = p - q (two_sum) and P = |p| + |q|:
+#   det = x + (xe + pe - qe) + F + G,  F the first-order tail terms, |G| <= 2.01 eps^2 P.
+# est = x + ((xe + (pe - qe)) + fl(F)):  the small sum has 3 roundings on terms of magnitude
+# <= (1 + 1 + 2.01) eps P: <= 12.1 eps^2 P; fl(F) (depth 3, terms <= 2 eps P): <= 6.02 eps^2 P;
+# the last addition <= eps |est|.  |det - est| <= eps |est| + 20.2 eps^2 P, so
+# 2 eps |est| + 64 eps^2 P (P >= 2^-900 so it does not underflow) is a safe bound.
+ERRBOUND_B = 64.0 * _EPS * _EPS
+PERM_MIN_B = 2.0 ** -900
+
+
+@njit(cache=True)
+def _stage_b(acx, bcx, acy, bcy, acxt, bcxt, acyt, bcyt):
+    """A certified approximation of the determinant (heads, then tails), or NaN."""
+    p, pe = two_product(acx, bcy)
+    q, qe = two_product(acy, bcx)
+    x, xe = two_sum(p, -q)
+    perm = abs(p) + abs(q)
+    if not perm >= PERM_MIN_B:
+        return math.nan
+    small = xe + (pe - qe)
+    if acxt != 0.0 or bcxt != 0.0 or acyt != 0.0 or bcyt != 0.0:
+        small += (acx * bcyt + bcy * acxt) - (acy * bcxt + bcx * acyt)
+    est = x + small
+    errbound = 2.0 * _EPS * abs(est) + ERRBOUND_B * perm
+    if est > errbound or -est > errbound:
+        return est
+    return math.nan
+
+
 @njit(cache=True)
 def _expansion(ax, ay, bx, by, cx, cy):
     """Exact sign by expansion arithmetic; inputs must lie in the degree-2 safe range."""
@@ -80,6 +146,9 @@ def _expansion(ax, ay, bx, by, cx, cy):
     bcx, bcx_t = two_sum(bx, -cx)
     acy, acy_t = two_sum(ay, -cy)
     bcy, bcy_t = two_sum(by, -cy)
+    det = _stage_b(acx, bcx, acy, bcy, acx_t, bcx_t, acy_t, bcy_t)
+    if det == det:
+        return det
     if acx_t == 0.0 and bcx_t == 0.0 and acy_t == 0.0 and bcy_t == 0.0:
         # Intermediate stage: the rounded differences are exact, no arrays needed.
         return _exact_differences(acx, bcx, acy, bcy)
@@ -119,9 +188,18 @@ def _bignum(ax, ay, bx, by, cx, cy):
     return float(bn.sign(r[10]))
 
 
-@njit(_SIG, cache=True)
+@njit(cache=True)
 def orient2d_exact(ax, ay, bx, by, cx, cy):
     """Exact sign for every finite input; no filter needed in front.  NaN for inf/NaN input."""
+    ax, ay, bx, by, cx, cy = float(ax), float(ay), float(bx), float(by), float(cx), float(cy)
+    acx, acx_t = two_sum(ax, -cx)
+    bcx, bcx_t = two_sum(bx, -cx)
+    acy, acy_t = two_sum(ay, -cy)
+    bcy, bcy_t = two_sum(by, -cy)
+    if acx_t == 0.0 and bcx_t == 0.0 and acy_t == 0.0 and bcy_t == 0.0:
+        det = _dyadic(acx, bcx, acy, bcy)    # (inf/NaN inputs have NaN tails)
+        if det == det:
+            return det
     status, k = choose_scale((ax, ay, bx, by, cx, cy), G_MIN_2, M_MAX_2)
     if status == RESCALE:
         ax = math.ldexp(ax, k)
@@ -139,13 +217,14 @@ def orient2d_exact(ax, ay, bx, by, cx, cy):
     return _expansion(ax, ay, bx, by, cx, cy)
 
 
-@njit(_SIG, cache=True)
+@njit(cache=True)
 def orient2d(ax, ay, bx, by, cx, cy):
     """Sign of det[[ax-cx, ay-cy], [bx-cx, by-cy]]: > 0 when a, b, c are counter-clockwise,
     < 0 when clockwise, exactly 0 when collinear.  Exact for every finite double input.
 
     Returns a float whose sign is the answer; its magnitude is only an estimate.
     """
+    ax, ay, bx, by, cx, cy = float(ax), float(ay), float(bx), float(by), float(cx), float(cy)
     det = orient2d_filtered(ax, ay, bx, by, cx, cy)
     if det == det:
         return det

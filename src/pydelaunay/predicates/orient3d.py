@@ -21,7 +21,6 @@ from ._arith import (diff_expansion, expansion_negate, expansion_product, expans
 from ._scaling import (ALL_ZERO, BIGNUM, G_MIN_3, M_MAX_3, NOT_FINITE, RESCALE,
                        choose_scale)
 
-_SIG = "float64(" + ", ".join(["float64"] * 12) + ")"  # one compiled version; ints convert
 _EPS = 2.0 ** -53
 ERRBOUND_A = (7.0 + 56.0 * _EPS) * _EPS
 # Nonzero differences of at least 2^-320 keep every product in the filter normal: 2x2 products
@@ -30,9 +29,11 @@ ERRBOUND_A = (7.0 + 56.0 * _EPS) * _EPS
 TINY_A = 2.0 ** -320
 
 
-@njit(_SIG, cache=True)
+@njit(cache=True)
 def orient3d_fast(ax, ay, az, bx, by, bz, cx, cy, cz, dx, dy, dz):
     """Plain double evaluation: fast, not robust."""
+    ax, ay, az, bx, by, bz = float(ax), float(ay), float(az), float(bx), float(by), float(bz)
+    cx, cy, cz, dx, dy, dz = float(cx), float(cy), float(cz), float(dx), float(dy), float(dz)
     adx = ax - dx
     bdx = bx - dx
     cdx = cx - dx
@@ -51,9 +52,11 @@ def _tiny(t):
     return t != 0.0 and abs(t) < TINY_A
 
 
-@njit(_SIG, cache=True, inline="always")
+@njit(cache=True, inline="always")
 def orient3d_filtered(ax, ay, az, bx, by, bz, cx, cy, cz, dx, dy, dz):
     """The double determinant if its sign is certified by the error bound, else NaN."""
+    ax, ay, az, bx, by, bz = float(ax), float(ay), float(az), float(bx), float(by), float(bz)
+    cx, cy, cz, dx, dy, dz = float(cx), float(cy), float(cz), float(dx), float(dy), float(dz)
     adx = ax - dx
     bdx = bx - dx
     cdx = cx - dx
@@ -159,9 +162,11 @@ def _bignum(ax, ay, az, bx, by, bz, cx, cy, cz, dx, dy, dz):
     return float(bn.sign(total))
 
 
-@njit(_SIG, cache=True)
+@njit(cache=True)
 def orient3d_exact(ax, ay, az, bx, by, bz, cx, cy, cz, dx, dy, dz):
     """Exact sign for every finite input; no filter needed in front.  NaN for inf/NaN input."""
+    ax, ay, az, bx, by, bz = float(ax), float(ay), float(az), float(bx), float(by), float(bz)
+    cx, cy, cz, dx, dy, dz = float(cx), float(cy), float(cz), float(dx), float(dy), float(dz)
     status, k = choose_scale((ax, ay, az, bx, by, bz, cx, cy, cz, dx, dy, dz), G_MIN_3, M_MAX_3)
     if status == RESCALE:
         ax = math.ldexp(ax, k)
@@ -185,12 +190,14 @@ def orient3d_exact(ax, ay, az, bx, by, bz, cx, cy, cz, dx, dy, dz):
     return _expansion(ax, ay, az, bx, by, bz, cx, cy, cz, dx, dy, dz)
 
 
-@njit(_SIG, cache=True)
+@njit(cache=True)
 def orient3d(ax, ay, az, bx, by, bz, cx, cy, cz, dx, dy, dz):
     """Sign of det[[a-d], [b-d], [c-d]]: > 0 when d is below the plane of a, b, c as seen with
     a, b, c counter-clockwise from above (see the module docstring); exact for every finite
     double input.  Returns a float whose sign is the answer; its magnitude is only an estimate.
     """
+    ax, ay, az, bx, by, bz = float(ax), float(ay), float(az), float(bx), float(by), float(bz)
+    cx, cy, cz, dx, dy, dz = float(cx), float(cy), float(cz), float(dx), float(dy), float(dz)
     det = orient3d_filtered(ax, ay, az, bx, by, bz, cx, cy, cz, dx, dy, dz)
     if det == det:
         return det

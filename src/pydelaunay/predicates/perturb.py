@@ -23,7 +23,7 @@ def _lex_greater(px, py, qx, qy):
     return px > qx or (px == qx and py > qy)
 
 
-@njit("float64(" + ", ".join(["float64"] * 8) + ")", cache=True)
+@njit(cache=True)
 def incircle_perturbed(ax, ay, bx, by, cx, cy, dx, dy):
     """Sign of incircle when it is nonzero; otherwise the symbolic tie-break above.
 
@@ -32,6 +32,8 @@ def incircle_perturbed(ax, ay, bx, by, cx, cy, dx, dy):
     equal points are taken in argument order, so the result is deterministic but not
     argument-order independent.
     """
+    ax, ay, bx, by = float(ax), float(ay), float(bx), float(by)
+    cx, cy, dx, dy = float(cx), float(cy), float(dx), float(dy)
     det = incircle(ax, ay, bx, by, cx, cy, dx, dy)
     if det != 0.0:
         return det

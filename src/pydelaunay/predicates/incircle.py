@@ -356,7 +356,7 @@ def _bignum(ax, ay, bx, by, cx, cy, dx, dy):
     return float(bn.sign(total))
 
 
-@njit(cache=True)
+@njit(cache=True, _nrt=True)  # allocates: callers compiled with _nrt=False
 def incircle_exact(ax, ay, bx, by, cx, cy, dx, dy):
     """Exact sign for every finite input; no filter needed in front.  NaN for inf/NaN input."""
     ax, ay, bx, by = float(ax), float(ay), float(bx), float(by)
@@ -391,7 +391,7 @@ def incircle_exact(ax, ay, bx, by, cx, cy, dx, dy):
     return _expansion(ax, ay, bx, by, cx, cy, dx, dy)
 
 
-@njit(cache=True)
+@njit(cache=True, _nrt=True)  # allocates: callers compiled with _nrt=False
 def incircle(ax, ay, bx, by, cx, cy, dx, dy):
     """Sign of the incircle determinant (see the module docstring): > 0 when d is strictly
     inside the circle through counter-clockwise a, b, c; exact for every finite double input.

@@ -188,7 +188,7 @@ def _bignum(ax, ay, bx, by, cx, cy):
     return float(bn.sign(r[10]))
 
 
-@njit(cache=True)
+@njit(cache=True, _nrt=True)  # allocates: callers compiled with _nrt=False
 def orient2d_exact(ax, ay, bx, by, cx, cy):
     """Exact sign for every finite input; no filter needed in front.  NaN for inf/NaN input."""
     ax, ay, bx, by, cx, cy = float(ax), float(ay), float(bx), float(by), float(cx), float(cy)
@@ -217,7 +217,7 @@ def orient2d_exact(ax, ay, bx, by, cx, cy):
     return _expansion(ax, ay, bx, by, cx, cy)
 
 
-@njit(cache=True)
+@njit(cache=True, _nrt=True)  # allocates: callers compiled with _nrt=False
 def orient2d(ax, ay, bx, by, cx, cy):
     """Sign of det[[ax-cx, ay-cy], [bx-cx, by-cy]]: > 0 when a, b, c are counter-clockwise,
     < 0 when clockwise, exactly 0 when collinear.  Exact for every finite double input.

@@ -162,7 +162,7 @@ def _bignum(ax, ay, az, bx, by, bz, cx, cy, cz, dx, dy, dz):
     return float(bn.sign(total))
 
 
-@njit(cache=True)
+@njit(cache=True, _nrt=True)  # allocates: callers compiled with _nrt=False
 def orient3d_exact(ax, ay, az, bx, by, bz, cx, cy, cz, dx, dy, dz):
     """Exact sign for every finite input; no filter needed in front.  NaN for inf/NaN input."""
     ax, ay, az, bx, by, bz = float(ax), float(ay), float(az), float(bx), float(by), float(bz)
@@ -190,7 +190,7 @@ def orient3d_exact(ax, ay, az, bx, by, bz, cx, cy, cz, dx, dy, dz):
     return _expansion(ax, ay, az, bx, by, bz, cx, cy, cz, dx, dy, dz)
 
 
-@njit(cache=True)
+@njit(cache=True, _nrt=True)  # allocates: callers compiled with _nrt=False
 def orient3d(ax, ay, az, bx, by, bz, cx, cy, cz, dx, dy, dz):
     """Sign of det[[a-d], [b-d], [c-d]]: > 0 when d is below the plane of a, b, c as seen with
     a, b, c counter-clockwise from above (see the module docstring); exact for every finite

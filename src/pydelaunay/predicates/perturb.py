@@ -23,7 +23,7 @@ def _lex_greater(px, py, qx, qy):
     return px > qx or (px == qx and py > qy)
 
 
-@njit(cache=True)
+@njit(cache=True, _nrt=True)  # allocates: callers compiled with _nrt=False
 def incircle_perturbed(ax, ay, bx, by, cx, cy, dx, dy):
     """Sign of incircle when it is nonzero; otherwise the symbolic tie-break above.
 

@@ -155,9 +155,11 @@ class Triangulation:
     def to_svg(self, path=None, **kwargs):
         """Write (``path`` given) or return an SVG drawing of the triangulation."""
         from .io import svg_string, write_svg
+        # the triangles draw their own edges; only a collinear chain needs drawing apart
+        extra = self.edges if self.dimension == 1 else None
         if path is None:
-            return svg_string(self.points, self.triangles, self.edges, **kwargs)
-        write_svg(path, self.points, self.triangles, self.edges, **kwargs)
+            return svg_string(self.points, self.triangles, extra, **kwargs)
+        write_svg(path, self.points, self.triangles, extra, **kwargs)
         return None
 
     def __repr__(self):

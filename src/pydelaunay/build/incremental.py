@@ -75,9 +75,9 @@ def _locate(pts, tv, tn, start, p, stats):
     where = 0
     while True:
         steps += 1
-        v0 = tv[3 * t]
-        v1 = tv[3 * t + 1]
-        v2 = tv[3 * t + 2]
+        v0 = tv[4 * t]
+        v1 = tv[4 * t + 1]
+        v2 = tv[4 * t + 2]
         if v0 == GHOST or v1 == GHOST or v2 == GHOST:
             break
         x0 = pts[v0, 0]
@@ -93,9 +93,9 @@ def _locate(pts, tv, tn, start, p, stats):
             calls += 1
             exact += x
             if o0 < 0.0:
-                c = tn[3 * t]
-                t = c // 3
-                entry = c - 3 * t
+                c = tn[4 * t]
+                t = c >> 2
+                entry = c - 4 * t
                 continue
         o1 = 1.0
         if entry != 1:
@@ -103,9 +103,9 @@ def _locate(pts, tv, tn, start, p, stats):
             calls += 1
             exact += x
             if o1 < 0.0:
-                c = tn[3 * t + 1]
-                t = c // 3
-                entry = c - 3 * t
+                c = tn[4 * t + 1]
+                t = c >> 2
+                entry = c - 4 * t
                 continue
         o2 = 1.0
         if entry != 2:
@@ -113,9 +113,9 @@ def _locate(pts, tv, tn, start, p, stats):
             calls += 1
             exact += x
             if o2 < 0.0:
-                c = tn[3 * t + 2]
-                t = c // 3
-                entry = c - 3 * t
+                c = tn[4 * t + 2]
+                t = c >> 2
+                entry = c - 4 * t
                 continue
         zeros = 0
         if o0 == 0.0:
@@ -146,7 +146,7 @@ def _locate(pts, tv, tn, start, p, stats):
 def _real_of_split(tv, t, t1, t2):
     """After a ghost was split in three, the one new real triangle."""
     for s in (t, t1, t2):
-        if tv[3 * s] != GHOST and tv[3 * s + 1] != GHOST and tv[3 * s + 2] != GHOST:
+        if tv[4 * s] != GHOST and tv[4 * s + 1] != GHOST and tv[4 * s + 2] != GHOST:
             return s
     return t
 
@@ -162,21 +162,21 @@ def insert_vertex(pts, tv, tn, ntri, p, start, stack, stats, dup_of):
     """
     t, zeros, where = _locate(pts, tv, tn, start, p, stats)
     if zeros == 2:
-        dup_of[p] = tv[3 * t + where]
+        dup_of[p] = tv[4 * t + where]
         stats[S_DUPLICATES] += 1
         return ntri, t
     if zeros == 1:
-        c = 3 * t + where
-        u = tn[c] // 3
+        c = 4 * t + where
+        u = tn[c] >> 2
         t3 = ntri
         t4 = ntri + 1
         split_edge(tv, tn, c, p, t3, t4)
         ntri += 2
         created = 4
-        stack[0] = 3 * t + 2
-        stack[1] = 3 * t3 + 2
-        stack[2] = 3 * u + 2
-        stack[3] = 3 * t4 + 2
+        stack[0] = 4 * t + 2
+        stack[1] = 4 * t3 + 2
+        stack[2] = 4 * u + 2
+        stack[3] = 4 * t4 + 2
         sp = 4
         start = t
     else:
@@ -185,9 +185,9 @@ def insert_vertex(pts, tv, tn, ntri, p, start, stack, stats, dup_of):
         split_triangle(tv, tn, t, p, t1, t2)
         ntri += 2
         created = 3
-        stack[0] = 3 * t + 2
-        stack[1] = 3 * t1 + 2
-        stack[2] = 3 * t2 + 2
+        stack[0] = 4 * t + 2
+        stack[1] = 4 * t1 + 2
+        stack[2] = 4 * t2 + 2
         sp = 3
         start = t if zeros == 0 else _real_of_split(tv, t, t1, t2)
     # Lawson legalization: an edge opposite p is illegal when p is in conflict with the
@@ -202,10 +202,10 @@ def insert_vertex(pts, tv, tn, ntri, p, start, stack, stats, dup_of):
     while sp > 0:
         sp -= 1
         c = stack[sp]
-        u = tn[c] // 3
-        a = tv[3 * u]
-        b = tv[3 * u + 1]
-        d = tv[3 * u + 2]
+        u = tn[c] >> 2
+        a = tv[4 * u]
+        b = tv[4 * u + 1]
+        d = tv[4 * u + 2]
         if a == GHOST or b == GHOST or d == GHOST:
             # a ghost's "circle" is the open half-plane outside its hull edge x -> y; a point
             # on that line is never in conflict: on the edge it was split above, beyond its
@@ -276,8 +276,8 @@ def delaunay_kernel(pts):
     dup_of = np.full(n, -1, dtype=np.int32)
     # a triangulation of V vertices closed by one ghost vertex has 2 (V + 1) - 4 triangles
     cap = max(2 * n, 4)
-    tv = np.empty(3 * cap, dtype=np.int32)
-    tn = np.empty(3 * cap, dtype=np.int32)
+    tv = np.empty(4 * cap, dtype=np.int32)
+    tn = np.empty(4 * cap, dtype=np.int32)
     status, a, b, c = _first_triangle(pts, stats)
     if status != OK:
         return status, tv, tn, 0, dup_of, stats
@@ -303,7 +303,7 @@ def extract(tv, tn, ntri, labels):
     m = 0
     nh = 0
     for t in range(ntri):
-        if tv[3 * t] == GHOST or tv[3 * t + 1] == GHOST or tv[3 * t + 2] == GHOST:
+        if tv[4 * t] == GHOST or tv[4 * t + 1] == GHOST or tv[4 * t + 2] == GHOST:
             nh += 1
         else:
             newid[t] = m
@@ -318,16 +318,16 @@ def extract(tv, tn, ntri, labels):
         if i < 0:
             # ghost (x, y, GHOST) in some rotation: the hull runs y -> x
             for k in range(3):
-                if tv[3 * t + k] == GHOST:
-                    x = tv[3 * t + nxt(k)]
-                    y = tv[3 * t + prv(k)]
+                if tv[4 * t + k] == GHOST:
+                    x = tv[4 * t + nxt(k)]
+                    y = tv[4 * t + prv(k)]
                     hull_next[y] = x
                     if first < 0 or labels[y] < labels[first]:
                         first = y
             continue
         for k in range(3):
-            triangles[i, k] = labels[tv[3 * t + k]]
-            neighbors[i, k] = newid[tn[3 * t + k] // 3]
+            triangles[i, k] = labels[tv[4 * t + k]]
+            neighbors[i, k] = newid[tn[4 * t + k] >> 2]
     hull = np.empty(nh, dtype=np.int32)
     v = first
     for h in range(nh):

@@ -2,10 +2,12 @@
 
 Layout (DESIGN.md "Mesh representation"), internal form:
 
-* ``tv[3*t + k]`` is vertex ``k`` of triangle ``t``; the three are counter-clockwise.
-* ``tn[3*t + k]`` is the *corner* ``3*u + j`` of the triangle ``u`` across the edge opposite
+* ``tv[4*t + k]`` is vertex ``k`` (0, 1, 2) of triangle ``t``; the three are counter-clockwise.
+  Slot ``4*t + 3`` is padding: a stride of four makes a corner's triangle ``c >> 2`` and its
+  index ``c & 3``, cheaper on the walk's pointer chase than dividing by three.
+* ``tn[4*t + k]`` is the *corner* ``4*u + j`` of the triangle ``u`` across the edge opposite
   vertex ``k`` of ``t``, where ``j`` is the vertex of ``u`` opposite that shared edge. A corner
-  names both the neighbour (``c // 3``) and the way back (``tn[tn[c]] == c``), so no primitive
+  names both the neighbour (``c >> 2``) and the way back (``tn[tn[c]] == c``), so no primitive
   ever searches for the shared edge.
 * The hull is closed by a ghost vertex ``GHOST`` (-1): a ghost triangle ``(a, b, GHOST)`` lies
   outside the hull edge ``b -> a`` (the hull's counter-clockwise order runs ``b`` then ``a``).
@@ -41,7 +43,7 @@ def link(tn, c, d):
 
 @njit(cache=True, inline="always")
 def flip(tv, tn, c):
-    """Flip the edge opposite corner ``c`` = ``3*t + k``.
+    """Flip the edge opposite corner ``c`` = ``4*t + k``.
 
     Before: ``t = (a, b, x)`` with ``a`` at ``k`` and ``u = (d, x, b)`` across edge ``b-x``.
     After: ``t = (a, b, d)`` (``a`` still at ``k``) and ``u = (d, x, a)`` (``a`` at corner
@@ -49,15 +51,15 @@ def flip(tv, tn, c):
     ``a, b, d, x`` is strictly convex, so that both new triangles are counter-clockwise.
     Returns the corner of ``a`` in ``u``; the corner of ``a`` in ``t`` is ``c`` again.
     """
-    t = c // 3
-    k = c - 3 * t
+    t = c >> 2
+    k = c - 4 * t
     e = tn[c]
-    u = e // 3
-    j = e - 3 * u
-    k1 = 3 * t + nxt(k)
-    k2 = 3 * t + prv(k)
-    j1 = 3 * u + nxt(j)
-    j2 = 3 * u + prv(j)
+    u = e >> 2
+    j = e - 4 * u
+    k1 = 4 * t + nxt(k)
+    k2 = 4 * t + prv(k)
+    j1 = 4 * u + nxt(j)
+    j2 = 4 * u + prv(j)
     outer_u1 = tn[j1]        # across u's edge (b, d): becomes t's edge opposite a
     outer_t1 = tn[k1]        # across t's edge (x, a): becomes u's edge opposite d
     tv[k2] = tv[e]           # t = (a, b, d)
@@ -74,95 +76,89 @@ def split_triangle(tv, tn, t, v, t1, t2):
 
     ``t1`` and ``t2`` are free slots. Afterwards ``t = (v0, v1, v)``, ``t1 = (v1, v2, v)``,
     ``t2 = (v2, v0, v)``, each with ``v`` at corner 2, so the edges to legalize are the
-    corners ``3*t + 2``, ``3*t1 + 2`` and ``3*t2 + 2``. Precondition (unchecked): ``v`` lies
+    corners ``4*t + 2``, ``4*t1 + 2`` and ``4*t2 + 2``. Precondition (unchecked): ``v`` lies
     strictly inside ``t`` (for a ghost ``t``: strictly outside its hull edge).
     """
-    v0 = tv[3 * t]
-    v1 = tv[3 * t + 1]
-    v2 = tv[3 * t + 2]
-    n0 = tn[3 * t]
-    n1 = tn[3 * t + 1]
-    n2 = tn[3 * t + 2]
-    tv[3 * t + 2] = v
-    tv[3 * t1] = v1
-    tv[3 * t1 + 1] = v2
-    tv[3 * t1 + 2] = v
-    tv[3 * t2] = v2
-    tv[3 * t2 + 1] = v0
-    tv[3 * t2 + 2] = v
-    link(tn, 3 * t + 2, n2)
-    link(tn, 3 * t1 + 2, n0)
-    link(tn, 3 * t2 + 2, n1)
-    link(tn, 3 * t, 3 * t1 + 1)
-    link(tn, 3 * t + 1, 3 * t2)
-    link(tn, 3 * t1, 3 * t2 + 1)
+    v0 = tv[4 * t]
+    v1 = tv[4 * t + 1]
+    v2 = tv[4 * t + 2]
+    n0 = tn[4 * t]
+    n1 = tn[4 * t + 1]
+    n2 = tn[4 * t + 2]
+    tv[4 * t + 2] = v
+    tv[4 * t1] = v1
+    tv[4 * t1 + 1] = v2
+    tv[4 * t1 + 2] = v
+    tv[4 * t2] = v2
+    tv[4 * t2 + 1] = v0
+    tv[4 * t2 + 2] = v
+    link(tn, 4 * t + 2, n2)
+    link(tn, 4 * t1 + 2, n0)
+    link(tn, 4 * t2 + 2, n1)
+    link(tn, 4 * t, 4 * t1 + 1)
+    link(tn, 4 * t + 1, 4 * t2)
+    link(tn, 4 * t1, 4 * t2 + 1)
 
 
 @njit(cache=True, inline="always")
 def split_edge(tv, tn, c, v, t3, t4):
-    """Split the edge opposite corner ``c`` = ``3*t + k`` at a new vertex ``v`` into four.
+    """Split the edge opposite corner ``c`` = ``4*t + k`` at a new vertex ``v`` into four.
 
     Before: ``t = (a, b, x)`` (``a`` at ``k``) and ``u = (d, x, b)`` across edge ``b-x``.
     After: ``t = (a, b, v)``, ``t3 = (x, a, v)``, ``u = (d, x, v)``, ``t4 = (b, d, v)``, each
     with ``v`` at corner 2. ``t3`` and ``t4`` are free slots. Precondition (unchecked): ``v``
     lies strictly inside the segment ``b-x``; ``u`` may be a ghost (``d`` = GHOST).
     """
-    t = c // 3
-    k = c - 3 * t
+    t = c >> 2
+    k = c - 4 * t
     e = tn[c]
-    u = e // 3
-    j = e - 3 * u
+    u = e >> 2
+    j = e - 4 * u
     a = tv[c]
-    b = tv[3 * t + nxt(k)]
-    x = tv[3 * t + prv(k)]
+    b = tv[4 * t + nxt(k)]
+    x = tv[4 * t + prv(k)]
     d = tv[e]
-    n_ab = tn[3 * t + prv(k)]   # t's edge (a, b), opposite x
-    n_xa = tn[3 * t + nxt(k)]   # t's edge (x, a), opposite b
-    n_dx = tn[3 * u + prv(j)]   # u's edge (d, x), opposite b
-    n_bd = tn[3 * u + nxt(j)]   # u's edge (b, d), opposite x
-    tv[3 * t] = a
-    tv[3 * t + 1] = b
-    tv[3 * t + 2] = v
-    tv[3 * t3] = x
-    tv[3 * t3 + 1] = a
-    tv[3 * t3 + 2] = v
-    tv[3 * u] = d
-    tv[3 * u + 1] = x
-    tv[3 * u + 2] = v
-    tv[3 * t4] = b
-    tv[3 * t4 + 1] = d
-    tv[3 * t4 + 2] = v
-    link(tn, 3 * t + 2, n_ab)
-    link(tn, 3 * t3 + 2, n_xa)
-    link(tn, 3 * u + 2, n_dx)
-    link(tn, 3 * t4 + 2, n_bd)
-    link(tn, 3 * t, 3 * t4 + 1)      # (b, v)
-    link(tn, 3 * t + 1, 3 * t3)      # (v, a)
-    link(tn, 3 * t3 + 1, 3 * u)      # (v, x)
-    link(tn, 3 * u + 1, 3 * t4)      # (v, d)
+    n_ab = tn[4 * t + prv(k)]   # t's edge (a, b), opposite x
+    n_xa = tn[4 * t + nxt(k)]   # t's edge (x, a), opposite b
+    n_dx = tn[4 * u + prv(j)]   # u's edge (d, x), opposite b
+    n_bd = tn[4 * u + nxt(j)]   # u's edge (b, d), opposite x
+    tv[4 * t] = a
+    tv[4 * t + 1] = b
+    tv[4 * t + 2] = v
+    tv[4 * t3] = x
+    tv[4 * t3 + 1] = a
+    tv[4 * t3 + 2] = v
+    tv[4 * u] = d
+    tv[4 * u + 1] = x
+    tv[4 * u + 2] = v
+    tv[4 * t4] = b
+    tv[4 * t4 + 1] = d
+    tv[4 * t4 + 2] = v
+    link(tn, 4 * t + 2, n_ab)
+    link(tn, 4 * t3 + 2, n_xa)
+    link(tn, 4 * u + 2, n_dx)
+    link(tn, 4 * t4 + 2, n_bd)
+    link(tn, 4 * t, 4 * t4 + 1)      # (b, v)
+    link(tn, 4 * t + 1, 4 * t3)      # (v, a)
+    link(tn, 4 * t3 + 1, 4 * u)      # (v, x)
+    link(tn, 4 * u + 1, 4 * t4)      # (v, d)
 
 
 @njit(cache=True)
 def init_triangle(tv, tn, a, b, c):
     """Write the first triangle ``(a, b, c)`` (counter-clockwise, unchecked) into slot 0 and
     its three ghosts into slots 1-3. Returns the number of slots used (4)."""
-    tv[0] = a
-    tv[1] = b
-    tv[2] = c
-    # ghost g1 across (b, c), g2 across (c, a), g3 across (a, b)
-    tv[3] = c
-    tv[4] = b
-    tv[5] = GHOST
-    tv[6] = a
-    tv[7] = c
-    tv[8] = GHOST
-    tv[9] = b
-    tv[10] = a
-    tv[11] = GHOST
-    link(tn, 0, 5)
-    link(tn, 1, 8)
-    link(tn, 2, 11)
-    link(tn, 3, 10)   # g1 (b, ghost) -- g3 (ghost, b)
-    link(tn, 4, 6)    # g1 (ghost, c) -- g2 (c, ghost)
-    link(tn, 7, 9)    # g2 (ghost, a) -- g3 (a, ghost)
+    # ghost 1 across (b, c), ghost 2 across (c, a), ghost 3 across (a, b)
+    verts = ((a, b, c), (c, b, GHOST), (a, c, GHOST), (b, a, GHOST))
+    for t in range(4):
+        for k in range(3):
+            tv[4 * t + k] = verts[t][k]
+        tv[4 * t + 3] = GHOST
+        tn[4 * t + 3] = -1
+    link(tn, 0, 4 + 2)         # (b, c) -- ghost 1
+    link(tn, 1, 8 + 2)         # (c, a) -- ghost 2
+    link(tn, 2, 12 + 2)        # (a, b) -- ghost 3
+    link(tn, 4 + 0, 12 + 1)    # ghost 1 (b, ghost) -- ghost 3 (ghost, b)
+    link(tn, 4 + 1, 8 + 0)     # ghost 1 (ghost, c) -- ghost 2 (c, ghost)
+    link(tn, 8 + 1, 12 + 0)    # ghost 2 (ghost, a) -- ghost 3 (a, ghost)
     return 4

@@ -54,7 +54,7 @@ def _incircle(ax, ay, bx, by, cx, cy, dx, dy):
     return d, 0
 
 
-@njit(cache=True, _nrt=False)
+@njit(cache=True, _nrt=False, inline="always")
 def _locate(pts, tv, tn, start, p, stats):
     """Walk from real triangle ``start`` towards ``p``.
 
@@ -151,7 +151,7 @@ def _real_of_split(tv, t, t1, t2):
     return t
 
 
-@njit(cache=True, _nrt=False)
+@njit(cache=True, _nrt=False, inline="always")
 def insert_vertex(pts, tv, tn, ntri, p, start, stack, stats, dup_of):
     """Insert vertex ``p`` into a Delaunay triangulation, keeping it Delaunay.
 
@@ -286,12 +286,20 @@ def delaunay_kernel(pts):
     # each flip pushes two corners and pops one: the depth stays below the final degree of
     # the new vertex plus four, so n + 8 entries never overflow
     stack = np.empty(n + 8, dtype=np.int32)
+    ntri = _insert_all(pts, tv, tn, ntri, stack, stats, dup_of, a, b, c)
+    return OK, tv, tn, ntri, dup_of, stats
+
+
+@njit(cache=True, _nrt=False)
+def _insert_all(pts, tv, tn, ntri, stack, stats, dup_of, a, b, c):
+    """Insert every row but the first triangle's ``a``, ``b``, ``c`` in order; the insertion
+    is inlined here, in a function without reference counting, to keep the loop tight."""
     start = 0
-    for p in range(1, n):
+    for p in range(1, pts.shape[0]):
         if p == a or p == b or p == c:
             continue
         ntri, start = insert_vertex(pts, tv, tn, ntri, p, start, stack, stats, dup_of)
-    return OK, tv, tn, ntri, dup_of, stats
+    return ntri
 
 
 @njit(cache=True)

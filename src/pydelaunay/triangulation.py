@@ -4,7 +4,7 @@ import numbers
 import numpy as np
 
 from .build.incremental import (ALL_COLLINEAR, OK, SINGLE_POINT, STAT_NAMES,
-                                delaunay_kernel, extract)
+                                triangulate_sorted)
 from .build.order import gather_rows, insertion_order
 from .mesh.validate import LEVELS, check_triangulation
 
@@ -257,13 +257,13 @@ def delaunay(points):
     n = pts.shape[0]
     order = insertion_order(pts)
     spts = gather_rows(pts, order)
-    status, tv, tn, ntri, dup_of, counters = delaunay_kernel(spts)
+    status, triangles, neighbors, hull, dup_of, counters = triangulate_sorted(
+        spts, order.astype(np.int32))
     stats = {name: int(v) for name, v in zip(STAT_NAMES, counters)}
     if status in (SINGLE_POINT, ALL_COLLINEAR):
         return _low_dimension(pts, status, stats)
     if status != OK:  # EMPTY cannot happen: as_points refuses empty input
         raise RuntimeError(f"internal error: kernel status {status}")
-    triangles, neighbors, hull = extract(tv, tn, ntri, order.astype(np.int32))
     if not stats["duplicates"]:
         vertex_map = np.arange(n, dtype=np.int32)
         return Triangulation(pts, triangles, neighbors, hull, vertex_map, 2, stats)

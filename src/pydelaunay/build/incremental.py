@@ -18,8 +18,8 @@ import numpy as np
 from numba import njit
 
 from ..mesh.topology import GHOST, flip, init_triangle, nxt, prv, split_edge, split_triangle
-from ..predicates import (incircle_filtered, incircle_perturbed, orient2d_exact,
-                          orient2d_filtered)
+from ..predicates import (incircle_filtered, incircle_filtered_unguarded, incircle_perturbed,
+                          orient2d_exact, orient2d_filtered, orient2d_filtered_unguarded)
 
 # kernel status codes
 OK = 0
@@ -37,25 +37,35 @@ STAT_NAMES = ("orient2d_calls", "orient2d_exact", "incircle_calls", "incircle_ex
 # The helpers below take coordinates, not arrays: passing an array into a helper makes numba
 # count references around every call, which cost half the run time in the hot loops.
 @njit(cache=True, inline="always")
-def _orient(ax, ay, bx, by, cx, cy):
-    """Exact orient2d of three points and 1 when the exact path was needed, else 0."""
-    d = orient2d_filtered(ax, ay, bx, by, cx, cy)
+def _orient(ax, ay, bx, by, cx, cy, guarded):
+    """Exact orient2d of three points and 1 when the exact path was needed, else 0.
+
+    ``guarded=False`` skips the filter's underflow guard: only for point sets whose nonzero
+    coordinates all have magnitude >= 2^-180 (see ``coordinates_need_guard``).
+    """
+    if guarded:
+        d = orient2d_filtered(ax, ay, bx, by, cx, cy)
+    else:
+        d = orient2d_filtered_unguarded(ax, ay, bx, by, cx, cy)
     if d != d:
         return orient2d_exact(ax, ay, bx, by, cx, cy), 1
     return d, 0
 
 
 @njit(cache=True, inline="always")
-def _incircle(ax, ay, bx, by, cx, cy, dx, dy):
+def _incircle(ax, ay, bx, by, cx, cy, dx, dy, guarded):
     """Exact perturbed incircle and 1 when the exact path was needed, else 0."""
-    d = incircle_filtered(ax, ay, bx, by, cx, cy, dx, dy)
+    if guarded:
+        d = incircle_filtered(ax, ay, bx, by, cx, cy, dx, dy)
+    else:
+        d = incircle_filtered_unguarded(ax, ay, bx, by, cx, cy, dx, dy)
     if d != d:
         return incircle_perturbed(ax, ay, bx, by, cx, cy, dx, dy), 1
     return d, 0
 
 
 @njit(cache=True, _nrt=False, inline="always")
-def _locate(pts, tv, tn, start, p, stats):
+def _locate(pts, tv, tn, start, p, stats, guarded):
     """Walk from real triangle ``start`` towards ``p``.
 
     Returns ``(t, zeros, where)``: the triangle reached and how ``p`` sits in it.
@@ -89,7 +99,7 @@ def _locate(pts, tv, tn, start, p, stats):
         # the entry edge already has p strictly on this side: orient > 0, no need to test
         o0 = 1.0
         if entry != 0:
-            o0, x = _orient(x1, y1, x2, y2, px, py)
+            o0, x = _orient(x1, y1, x2, y2, px, py, guarded)
             calls += 1
             exact += x
             if o0 < 0.0:
@@ -99,7 +109,7 @@ def _locate(pts, tv, tn, start, p, stats):
                 continue
         o1 = 1.0
         if entry != 1:
-            o1, x = _orient(x2, y2, x0, y0, px, py)
+            o1, x = _orient(x2, y2, x0, y0, px, py, guarded)
             calls += 1
             exact += x
             if o1 < 0.0:
@@ -109,7 +119,7 @@ def _locate(pts, tv, tn, start, p, stats):
                 continue
         o2 = 1.0
         if entry != 2:
-            o2, x = _orient(x0, y0, x1, y1, px, py)
+            o2, x = _orient(x0, y0, x1, y1, px, py, guarded)
             calls += 1
             exact += x
             if o2 < 0.0:
@@ -152,7 +162,7 @@ def _real_of_split(tv, t, t1, t2):
 
 
 @njit(cache=True, _nrt=False, inline="always")
-def insert_vertex(pts, tv, tn, ntri, p, start, stack, stats, dup_of):
+def insert_vertex(pts, tv, tn, ntri, p, start, stack, stats, dup_of, guarded):
     """Insert vertex ``p`` into a Delaunay triangulation, keeping it Delaunay.
 
     ``ntri`` slots are in use and at least two more are free; ``stack`` holds at least the
@@ -160,7 +170,7 @@ def insert_vertex(pts, tv, tn, ntri, p, start, stack, stats, dup_of):
     new slot count and a real triangle incident to ``p`` (or, when ``p`` duplicates a vertex,
     recorded in ``dup_of[p]``, a triangle at that vertex).
     """
-    t, zeros, where = _locate(pts, tv, tn, start, p, stats)
+    t, zeros, where = _locate(pts, tv, tn, start, p, stats, guarded)
     if zeros == 2:
         dup_of[p] = tv[4 * t + where]
         stats[S_DUPLICATES] += 1
@@ -216,12 +226,12 @@ def insert_vertex(pts, tv, tn, ntri, p, start, stack, stats, dup_of):
                 x, y = d, a
             else:
                 x, y = a, b
-            s, e = _orient(pts[x, 0], pts[x, 1], pts[y, 0], pts[y, 1], px, py)
+            s, e = _orient(pts[x, 0], pts[x, 1], pts[y, 0], pts[y, 1], px, py, guarded)
             n_orient += 1
             n_orient_exact += e
         else:
             s, e = _incircle(pts[a, 0], pts[a, 1], pts[b, 0], pts[b, 1],
-                             pts[d, 0], pts[d, 1], px, py)
+                             pts[d, 0], pts[d, 1], px, py, guarded)
             n_incircle += 1
             n_incircle_exact += e
         if s > 0.0:
@@ -240,6 +250,19 @@ def insert_vertex(pts, tv, tn, ntri, p, start, stack, stats, dup_of):
 
 
 @njit(cache=True)
+def coordinates_need_guard(pts):
+    """Whether some nonzero coordinate is below 2^-180 in magnitude, so that coordinate
+    differences could be tiny enough for products in the filters to underflow."""
+    tiny = 2.0 ** -180
+    for i in range(pts.shape[0]):
+        for k in range(2):
+            a = abs(pts[i, k])
+            if a != 0.0 and a < tiny:
+                return True
+    return False
+
+
+@njit(cache=True)
 def _first_triangle(pts, stats):
     """Indices of the first three non-collinear points in insertion order, counter-clockwise,
     or a status when there are none."""
@@ -254,7 +277,8 @@ def _first_triangle(pts, stats):
     if p1 < 0:
         return SINGLE_POINT, 0, 0, 0
     for i in range(p1 + 1, n):
-        o, e = _orient(pts[0, 0], pts[0, 1], pts[p1, 0], pts[p1, 1], pts[i, 0], pts[i, 1])
+        o, e = _orient(pts[0, 0], pts[0, 1], pts[p1, 0], pts[p1, 1], pts[i, 0], pts[i, 1],
+                       True)
         stats[S_ORIENT] += 1
         stats[S_ORIENT_EXACT] += e
         if o > 0.0:
@@ -264,60 +288,91 @@ def _first_triangle(pts, stats):
     return ALL_COLLINEAR, 0, p1, 0
 
 
-@njit(cache=True)
-def delaunay_kernel(pts):
-    """Delaunay triangulation of ``pts`` (finite float64 (n, 2), insertion order = row order).
+def triangulate_sorted(pts, labels):
+    """Delaunay triangulation of ``pts`` (finite float64 (n, 2), inserted in row order).
 
-    Returns ``(status, tv, tn, ntri, dup_of, stats)`` with the internal ghost-closed arrays
-    (see ``mesh.topology``); ``dup_of[i]`` is the vertex that row ``i`` coincides with, or -1.
+    Returns ``(status, triangles, neighbors, hull, dup_of, stats)``: the public arrays with
+    vertices relabelled by ``labels`` (row -> input row; see ``extract``) and ``dup_of[i]`` the
+    row that row ``i`` coincides with, or -1. The big arrays are allocated here by numpy,
+    which asks the kernel for transparent huge pages (numba's allocator does not): that
+    saves tens of thousands of page faults at a million points.
     """
     n = pts.shape[0]
-    stats = np.zeros(len(STAT_NAMES), dtype=np.int64)
-    dup_of = np.full(n, -1, dtype=np.int32)
     # a triangulation of V vertices closed by one ghost vertex has 2 (V + 1) - 4 triangles
     cap = max(2 * n, 4)
     tv = np.empty(4 * cap, dtype=np.int32)
     tn = np.empty(4 * cap, dtype=np.int32)
-    status, a, b, c = _first_triangle(pts, stats)
-    if status != OK:
-        return status, tv, tn, 0, dup_of, stats
-    ntri = init_triangle(tv, tn, a, b, c)
-    stats[S_CREATED] += 4
     # each flip pushes two corners and pops one: the depth stays below the final degree of
     # the new vertex plus four, so n + 8 entries never overflow
     stack = np.empty(n + 8, dtype=np.int32)
-    ntri = _insert_all(pts, tv, tn, ntri, stack, stats, dup_of, a, b, c)
-    return OK, tv, tn, ntri, dup_of, stats
+    status, ntri, dup_of, stats = delaunay_kernel(pts, tv, tn, stack)
+    if status != OK:
+        return status, None, None, None, dup_of, stats
+    m = count_real(tv, ntri)
+    triangles = np.empty((m, 3), dtype=np.int32)
+    neighbors = np.empty((m, 3), dtype=np.int32)
+    newid = np.empty(ntri, dtype=np.int32)
+    hull = extract(tv, tn, ntri, labels, triangles, neighbors, newid)
+    return status, triangles, neighbors, hull, dup_of, stats
+
+
+@njit(cache=True)
+def delaunay_kernel(pts, tv, tn, stack):
+    """Fill ``tv``/``tn`` (capacity for 2n triangles) with the ghost-closed Delaunay
+    triangulation of ``pts``; ``stack`` has n + 8 entries. Returns ``(status, ntri, dup_of,
+    stats)``."""
+    n = pts.shape[0]
+    stats = np.zeros(len(STAT_NAMES), dtype=np.int64)
+    dup_of = np.full(n, -1, dtype=np.int32)
+    status, a, b, c = _first_triangle(pts, stats)
+    if status != OK:
+        return status, 0, dup_of, stats
+    ntri = init_triangle(tv, tn, a, b, c)
+    stats[S_CREATED] += 4
+    ntri = _insert_all(pts, tv, tn, ntri, stack, stats, dup_of, a, b, c,
+                       coordinates_need_guard(pts))
+    return OK, ntri, dup_of, stats
 
 
 @njit(cache=True, _nrt=False)
-def _insert_all(pts, tv, tn, ntri, stack, stats, dup_of, a, b, c):
+def _insert_all(pts, tv, tn, ntri, stack, stats, dup_of, a, b, c, guarded):
     """Insert every row but the first triangle's ``a``, ``b``, ``c`` in order; the insertion
     is inlined here, in a function without reference counting, to keep the loop tight."""
     start = 0
     for p in range(1, pts.shape[0]):
         if p == a or p == b or p == c:
             continue
-        ntri, start = insert_vertex(pts, tv, tn, ntri, p, start, stack, stats, dup_of)
+        ntri, start = insert_vertex(pts, tv, tn, ntri, p, start, stack, stats, dup_of,
+                                    guarded)
     return ntri
 
 
 @njit(cache=True)
-def extract(tv, tn, ntri, labels):
-    """Public arrays from the internal ones: real triangles only, vertices relabelled by
-    ``labels`` (sorted position -> input row), neighbours -1 across the hull, and the hull as
-    a counter-clockwise loop of labels starting at its smallest label."""
-    newid = np.full(ntri, -1, dtype=np.int32)
+def count_real(tv, ntri):
+    """Number of non-ghost triangles among the first ``ntri`` slots."""
+    m = 0
+    for t in range(ntri):
+        if tv[4 * t] != GHOST and tv[4 * t + 1] != GHOST and tv[4 * t + 2] != GHOST:
+            m += 1
+    return m
+
+
+@njit(cache=True)
+def extract(tv, tn, ntri, labels, triangles, neighbors, newid):
+    """Write the public arrays from the internal ones: real triangles only (``triangles`` and
+    ``neighbors`` are (m, 3) with m = ``count_real``), vertices relabelled by ``labels``
+    (sorted position -> input row), neighbours -1 across the hull; ``newid`` is scratch of
+    ``ntri`` entries. Returns the hull as a counter-clockwise loop of labels starting at its
+    smallest label."""
     m = 0
     nh = 0
     for t in range(ntri):
         if tv[4 * t] == GHOST or tv[4 * t + 1] == GHOST or tv[4 * t + 2] == GHOST:
+            newid[t] = -1
             nh += 1
         else:
             newid[t] = m
             m += 1
-    triangles = np.empty((m, 3), dtype=np.int32)
-    neighbors = np.empty((m, 3), dtype=np.int32)
     nv = labels.shape[0]
     hull_next = np.full(nv, -1, dtype=np.int32)
     first = -1
@@ -341,4 +396,4 @@ def extract(tv, tn, ntri, labels):
     for h in range(nh):
         hull[h] = labels[v]
         v = hull_next[v]
-    return triangles, neighbors, hull
+    return hull

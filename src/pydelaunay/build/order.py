@@ -72,16 +72,16 @@ def _splitmix64(z):
 
 
 @njit(cache=True)
-def brio_keys(points, seed):
-    """Sort keys ``(round << 2 b) | hilbert_b`` (uint32) for every row of finite ``points``.
+def brio_keys(points, seed, keys):
+    """Write sort keys ``(round << 2 b) | hilbert_b`` (uint32) for every row of finite
+    ``points`` into ``keys``.
 
     ``b`` levels of the Hilbert curve are kept below the round number so that the key fits
-    31 bits (three radix passes); returns the keys and the number of significant bits.
+    31 bits (three radix passes); returns the number of significant bits.
     """
     n = points.shape[0]
-    keys = np.empty(n, dtype=np.uint32)
     if n == 0:
-        return keys, 0
+        return 0
     xmin = points[0, 0]
     xmax = xmin
     ymin = points[0, 1]
@@ -123,18 +123,20 @@ def brio_keys(points, seed):
             tz += 1
         rnd = rounds - 1 - tz
         keys[i] = np.uint32((rnd << (2 * levels)) | h)
-    return keys, round_bits + 2 * levels
+    return round_bits + 2 * levels
 
 
 @njit(cache=True)
-def radix_argsort(keys, bits):
-    """Stable LSD radix argsort of uint32 ``keys`` < 2**bits.
+def radix_argsort(keys, bits, order, k_out, o_out):
+    """Stable LSD radix argsort of uint32 ``keys`` < 2**bits (overwritten).
 
     Keys travel with their indices so that every pass reads sequentially; the histograms
-    of all passes are counted in one read.
+    of all passes are counted in one read. ``order``, ``k_out`` and ``o_out`` are scratch of
+    the keys' length; returns the permutation (one of ``order`` and ``o_out``).
     """
     n = keys.shape[0]
-    order = np.arange(n, dtype=np.int64)
+    for i in range(n):
+        order[i] = i
     passes = (bits + RADIX_BITS - 1) // RADIX_BITS
     if n < 2 or passes == 0:
         return order
@@ -145,9 +147,7 @@ def radix_argsort(keys, bits):
         k = keys[i]
         for q in range(passes):
             count[q, np.int64((k >> np.uint32(q * RADIX_BITS)) & mask)] += 1
-    k_in = keys.copy()
-    k_out = np.empty(n, dtype=np.uint32)
-    o_out = np.empty(n, dtype=np.int64)
+    k_in = keys
     for q in range(passes):
         if count[q].max() == n:  # a constant digit needs no pass
             continue
@@ -169,10 +169,14 @@ def radix_argsort(keys, bits):
     return order
 
 
-@njit(cache=True)
 def gather_rows(points, order):
     """``points[order]`` as a new C-contiguous array (numpy's fancy indexing is slower)."""
     out = np.empty((order.shape[0], 2), dtype=np.float64)
+    return _gather(points, order, out)
+
+
+@njit(cache=True)
+def _gather(points, order, out):
     for i in range(order.shape[0]):
         j = order[i]
         out[i, 0] = points[j, 0]
@@ -181,6 +185,12 @@ def gather_rows(points, order):
 
 
 def insertion_order(points, seed=0x5EED):
-    """Indices of ``points`` in BRIO/Hilbert order (a permutation, int64)."""
-    keys, bits = brio_keys(points, seed)
-    return radix_argsort(keys, bits)
+    """Indices of ``points`` in BRIO/Hilbert order (a permutation, int64).
+
+    The arrays are allocated by numpy, which asks for transparent huge pages (fewer page
+    faults than numba's allocator on large inputs)."""
+    n = points.shape[0]
+    keys = np.empty(n, dtype=np.uint32)
+    bits = brio_keys(points, seed, keys)
+    return radix_argsort(keys, bits, np.empty(n, dtype=np.int64), np.empty(n, dtype=np.uint32),
+                         np.empty(n, dtype=np.int64))

@@ -12,14 +12,18 @@ Only the sign of a returned value is meaningful.  Shewchuk, *Adaptive Precision 
 Arithmetic and Fast Robust Geometric Predicates* (1997).  This package imports nothing else of
 pydelaunay.
 """
-from .incircle import incircle, incircle_exact, incircle_fast, incircle_filtered
-from .orient2d import orient2d, orient2d_exact, orient2d_fast, orient2d_filtered
+from .incircle import (incircle, incircle_exact, incircle_fast, incircle_filtered,
+                       incircle_filtered_unguarded)
+from .orient2d import (orient2d, orient2d_exact, orient2d_fast, orient2d_filtered,
+                       orient2d_filtered_unguarded)
 from .orient3d import orient3d, orient3d_exact, orient3d_fast, orient3d_filtered
 from .perturb import incircle_perturbed
 
 __all__ = [
     "orient2d", "orient2d_exact", "orient2d_fast", "orient2d_filtered",
+    "orient2d_filtered_unguarded",
     "incircle", "incircle_exact", "incircle_fast", "incircle_filtered",
+    "incircle_filtered_unguarded",
     "orient3d", "orient3d_exact", "orient3d_fast", "orient3d_filtered",
     "incircle_perturbed",
 ]

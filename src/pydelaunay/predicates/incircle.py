@@ -69,8 +69,23 @@ def _tiny(t):
 @njit(cache=True, inline="always")
 def incircle_filtered(ax, ay, bx, by, cx, cy, dx, dy):
     """The double determinant if its sign is certified by the error bound, else NaN."""
-    ax, ay, bx, by = float(ax), float(ay), float(bx), float(by)
-    cx, cy, dx, dy = float(cx), float(cy), float(dx), float(dy)
+    return _stage_a(float(ax), float(ay), float(bx), float(by), float(cx), float(cy),
+                    float(dx), float(dy), True)
+
+
+@njit(cache=True, inline="always")
+def incircle_filtered_unguarded(ax, ay, bx, by, cx, cy, dx, dy):
+    """``incircle_filtered`` without the underflow guard, for float64 arguments.
+
+    Precondition (unchecked): no coordinate difference is nonzero and below 2^-240 in
+    magnitude. It holds when every nonzero coordinate has magnitude >= 2^-180: a difference
+    of two such doubles is then 0 or at least ulp(2^-180) = 2^-232.
+    """
+    return _stage_a(ax, ay, bx, by, cx, cy, dx, dy, False)
+
+
+@njit(cache=True, inline="always")
+def _stage_a(ax, ay, bx, by, cx, cy, dx, dy, guard):
     adx = ax - dx
     ady = ay - dy
     bdx = bx - dx
@@ -92,8 +107,8 @@ def incircle_filtered(ax, ay, bx, by, cx, cy, dx, dy):
                  + (abs(adxbdy) + abs(bdxady)) * clift)
     errbound = ERRBOUND_A * permanent
     if det > errbound or -det > errbound:
-        if not (_tiny(adx) or _tiny(ady) or _tiny(bdx) or _tiny(bdy) or _tiny(cdx)
-                or _tiny(cdy)):
+        if not guard or not (_tiny(adx) or _tiny(ady) or _tiny(bdx) or _tiny(bdy)
+                             or _tiny(cdx) or _tiny(cdy)):
             return det
     return math.nan
 

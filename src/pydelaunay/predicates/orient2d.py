@@ -42,7 +42,22 @@ def _tiny(t, tiny):
 @njit(cache=True, inline="always")
 def orient2d_filtered(ax, ay, bx, by, cx, cy):
     """The double determinant if its sign is certified by the error bound, else NaN."""
-    ax, ay, bx, by, cx, cy = float(ax), float(ay), float(bx), float(by), float(cx), float(cy)
+    return _stage_a(float(ax), float(ay), float(bx), float(by), float(cx), float(cy), True)
+
+
+@njit(cache=True, inline="always")
+def orient2d_filtered_unguarded(ax, ay, bx, by, cx, cy):
+    """``orient2d_filtered`` without the underflow guard, for float64 arguments.
+
+    Precondition (unchecked): no coordinate difference is nonzero and below 2^-480 in
+    magnitude; it holds when every nonzero coordinate has magnitude >= 2^-180 (see
+    ``incircle_filtered_unguarded``).
+    """
+    return _stage_a(ax, ay, bx, by, cx, cy, False)
+
+
+@njit(cache=True, inline="always")
+def _stage_a(ax, ay, bx, by, cx, cy, guard):
     acx = ax - cx
     bcx = bx - cx
     acy = ay - cy
@@ -52,8 +67,8 @@ def orient2d_filtered(ax, ay, bx, by, cx, cy):
     det = detleft - detright
     errbound = ERRBOUND_A * (abs(detleft) + abs(detright))
     if det > errbound or -det > errbound:
-        if not (_tiny(acx, TINY_A) or _tiny(bcx, TINY_A) or _tiny(acy, TINY_A)
-                or _tiny(bcy, TINY_A)):
+        if not guard or not (_tiny(acx, TINY_A) or _tiny(bcx, TINY_A) or _tiny(acy, TINY_A)
+                             or _tiny(bcy, TINY_A)):
             return det
     return math.nan
 

@@ -305,9 +305,12 @@ def triangulate_sorted(pts, labels):
     # each flip pushes two corners and pops one: the depth stays below the final degree of
     # the new vertex plus four, so n + 8 entries never overflow
     stack = np.empty(n + 8, dtype=np.int32)
-    status, ntri, dup_of, stats = delaunay_kernel(pts, tv, tn, stack)
+    status, ntri, a, b, c, dup_of, stats = start_triangulation(pts, tv, tn)
     if status != OK:
         return status, None, None, None, dup_of, stats
+    insert = insert_all_guarded if coordinates_need_guard(pts) else insert_all
+    ntri = insert(pts, tv, tn, ntri, stack, stats, dup_of, a, b, c)
+    del stack
     m = count_real(tv, ntri)
     triangles = np.empty((m, 3), dtype=np.int32)
     neighbors = np.empty((m, 3), dtype=np.int32)
@@ -317,33 +320,47 @@ def triangulate_sorted(pts, labels):
 
 
 @njit(cache=True)
-def delaunay_kernel(pts, tv, tn, stack):
-    """Fill ``tv``/``tn`` (capacity for 2n triangles) with the ghost-closed Delaunay
-    triangulation of ``pts``; ``stack`` has n + 8 entries. Returns ``(status, ntri, dup_of,
-    stats)``."""
+def start_triangulation(pts, tv, tn):
+    """Write the first triangle of ``pts`` and its ghosts into ``tv``/``tn``. Returns
+    ``(status, ntri, a, b, c, dup_of, stats)``; ``a``, ``b``, ``c`` are its rows."""
     n = pts.shape[0]
     stats = np.zeros(len(STAT_NAMES), dtype=np.int64)
     dup_of = np.full(n, -1, dtype=np.int32)
     status, a, b, c = _first_triangle(pts, stats)
-    if status != OK:
-        return status, 0, dup_of, stats
-    ntri = init_triangle(tv, tn, a, b, c)
-    stats[S_CREATED] += 4
-    ntri = _insert_all(pts, tv, tn, ntri, stack, stats, dup_of, a, b, c,
-                       coordinates_need_guard(pts))
-    return OK, ntri, dup_of, stats
+    ntri = 0
+    if status == OK:
+        ntri = init_triangle(tv, tn, a, b, c)
+        stats[S_CREATED] += 4
+    return status, ntri, a, b, c, dup_of, stats
 
 
+# Two copies of the insertion loop, differing in one constant that LLVM folds away: the
+# filters' underflow guard costs a fifth of the run time, and is needed only when some
+# nonzero coordinate is below 2^-180. Numba compiles each copy on its first use, so ordinary
+# inputs never pay for compiling the guarded one.
 @njit(cache=True, _nrt=False)
-def _insert_all(pts, tv, tn, ntri, stack, stats, dup_of, a, b, c, guarded):
-    """Insert every row but the first triangle's ``a``, ``b``, ``c`` in order; the insertion
-    is inlined here, in a function without reference counting, to keep the loop tight."""
+def insert_all(pts, tv, tn, ntri, stack, stats, dup_of, a, b, c):
+    """Insert every row but the first triangle's ``a``, ``b``, ``c``, in order, with the
+    unguarded filters (precondition: ``not coordinates_need_guard(pts)``). The insertion is
+    inlined here, in a function without reference counting, to keep the loop tight."""
     start = 0
     for p in range(1, pts.shape[0]):
         if p == a or p == b or p == c:
             continue
         ntri, start = insert_vertex(pts, tv, tn, ntri, p, start, stack, stats, dup_of,
-                                    guarded)
+                                    False)
+    return ntri
+
+
+@njit(cache=True, _nrt=False)
+def insert_all_guarded(pts, tv, tn, ntri, stack, stats, dup_of, a, b, c):
+    """``insert_all`` with the filters' underflow guard, for any finite input."""
+    start = 0
+    for p in range(1, pts.shape[0]):
+        if p == a or p == b or p == c:
+            continue
+        ntri, start = insert_vertex(pts, tv, tn, ntri, p, start, stack, stats, dup_of,
+                                    True)
     return ntri
 
 

@@ -5,8 +5,14 @@
 >>> tri.check().triangles.shape
 (2, 3)
 """
+from . import plot as _plot
 from .mesh.validate import CheckError
 from .triangulation import Triangulation, delaunay
+
+# The drawing methods live in the plot layer, above the public objects (DESIGN.md's layering);
+# the package root attaches them. plot.py imports matplotlib only when a figure is drawn.
+Triangulation.plot = _plot.plot_triangulation
+Triangulation.to_svg = _plot.triangulation_svg
 
 __version__ = "0.1.0"
 __all__ = ["delaunay", "Triangulation", "CheckError", "__version__"]

@@ -40,6 +40,17 @@ def plot_triangulation(tri, ax=None, *, color="#1f5fa8", linewidth=0.6, show_poi
     return ax
 
 
+def triangulation_svg(tri, path=None, **kwargs):
+    """Write (``path`` given) or return an SVG drawing of ``tri``; needs no matplotlib."""
+    from .io import svg_string, write_svg
+    # the triangles draw their own edges; only a collinear chain needs drawing apart
+    extra = tri.edges if tri.dimension == 1 else None
+    if path is None:
+        return svg_string(tri.points, tri.triangles, extra, **kwargs)
+    write_svg(path, tri.points, tri.triangles, extra, **kwargs)
+    return None
+
+
 def save_plot(tri, path, **kwargs):
     """Draw ``tri`` and save the figure to ``path`` (any format matplotlib writes)."""
     _need_matplotlib()

@@ -89,6 +89,9 @@ class Triangulation:
     stats : dict
         Counters of the construction (predicate calls, exact fallbacks, flips, walk steps,
         duplicates, triangles created).
+
+    Besides ``check()``, the drawing methods ``plot(ax=None, ...)`` (matplotlib) and
+    ``to_svg(path=None, ...)`` are attached by the package from ``pydelaunay.plot``.
     """
 
     def __init__(self, points, triangles, neighbors, hull, vertex_map, dimension, stats,
@@ -146,21 +149,6 @@ class Triangulation:
         else:
             _check_low_dimension(self)
         return self
-
-    def plot(self, ax=None, **kwargs):
-        """Draw the triangulation with matplotlib (imported on first use); returns the axes."""
-        from .plot import plot_triangulation
-        return plot_triangulation(self, ax=ax, **kwargs)
-
-    def to_svg(self, path=None, **kwargs):
-        """Write (``path`` given) or return an SVG drawing of the triangulation."""
-        from .io import svg_string, write_svg
-        # the triangles draw their own edges; only a collinear chain needs drawing apart
-        extra = self.edges if self.dimension == 1 else None
-        if path is None:
-            return svg_string(self.points, self.triangles, extra, **kwargs)
-        write_svg(path, self.points, self.triangles, extra, **kwargs)
-        return None
 
     def __repr__(self):
         return (f"<Triangulation: {self.points.shape[0]} points, "

@@ -337,7 +337,8 @@ def start_triangulation(pts, tv, tn):
 # Two copies of the insertion loop, differing in one constant that LLVM folds away: the
 # filters' underflow guard costs a fifth of the run time, and is needed only when some
 # nonzero coordinate is below 2^-180. Numba compiles each copy on its first use, so ordinary
-# inputs never pay for compiling the guarded one.
+# inputs never pay for compiling the guarded one. (Sharing the loop through one more inlined
+# function was measured: it adds 2.5 s to the cold compile, more than these few lines.)
 @njit(cache=True, _nrt=False)
 def insert_all(pts, tv, tn, ntri, stack, stats, dup_of, a, b, c):
     """Insert every row but the first triangle's ``a``, ``b``, ``c``, in order, with the

@@ -1,6 +1,7 @@
 """The filters without the underflow guard, and the test that decides when the kernel may use
-them: wherever they certify a sign it must be the exact one, on inputs meeting their
-precondition (every nonzero coordinate at least 2^-180 in magnitude)."""
+them and the exact paths without big integers: wherever they certify a sign it must be the
+exact one, on inputs meeting their precondition (every nonzero coordinate at least 2^-180 in
+magnitude)."""
 import numpy as np
 import pytest
 from hypothesis import given, settings
@@ -8,7 +9,7 @@ from hypothesis import strategies as st
 
 import naive
 from pydelaunay import predicates as P
-from pydelaunay.build.incremental import coordinates_need_guard
+from pydelaunay.build.incremental import points_are_ordinary
 
 SMALLEST = 2.0 ** -180
 wide = st.one_of(st.just(0.0),
@@ -56,12 +57,40 @@ def test_unguarded_and_guarded_agree_where_the_precondition_holds():
         assert (a == b) or (a != a and b != b)
 
 
-@pytest.mark.parametrize("values, expected", [
-    ([[0.0, 1.0], [2.0, -3.0]], False),
-    ([[0.0, 0.0], [SMALLEST, -SMALLEST]], False),
-    ([[0.0, 1.0], [SMALLEST / 2, 1.0]], True),
-    ([[1.0, 1.0], [1.0, -5e-324]], True),
-    ([[1e300, -1e300], [1.0, 0.0]], False),
+@pytest.mark.parametrize("values, ordinary", [
+    ([[0.0, 1.0], [2.0, -3.0]], True),
+    ([[0.0, 0.0], [SMALLEST, -SMALLEST]], True),
+    ([[0.0, 1.0], [SMALLEST / 2, 1.0]], False),      # could underflow in the filters
+    ([[1.0, 1.0], [1.0, -5e-324]], False),
+    ([[1e300, -1e300], [1.0, 0.0]], False),          # spread too wide for expansions
+    ([[1e30, -1e30], [1e-30, 0.0]], True),
+    ([[2.0 ** 200, 0.0], [2.0 ** -170, 1.0]], True),   # spread 370 bits: expansions do
+    ([[2.0 ** 300, 0.0], [2.0 ** -170, 1.0]], False),  # spread 470 bits: big integers
 ])
-def test_guard_decision(values, expected):
-    assert coordinates_need_guard(np.array(values, dtype=float)) is expected
+def test_ordinary_decision(values, ordinary):
+    assert points_are_ordinary(np.array(values, dtype=float)) is ordinary
+
+
+spread = st.floats(min_value=-1e300, max_value=1e300, allow_nan=False, allow_infinity=False)
+
+
+@settings(max_examples=300, deadline=None)
+@given(st.lists(spread, min_size=8, max_size=8))
+def test_in_range_predicates_agree_or_say_nan(c):
+    # without big integers the exact paths answer exactly or return NaN (only outside range)
+    for fast, full, k in ((P.incircle_exact_in_range, P.incircle_exact, 8),
+                          (P.orient2d_exact_in_range, P.orient2d_exact, 6),
+                          (P.incircle_perturbed_in_range, P.incircle_perturbed, 8)):
+        a = fast(*c[:k])
+        if a == a:
+            assert sign(a) == sign(full(*c[:k]))
+    if P.points_in_expansion_range(np.array(c, dtype=float).reshape(4, 2)):
+        assert P.incircle_exact_in_range(*c) == P.incircle_exact_in_range(*c)  # not NaN
+        assert sign(P.incircle_perturbed_in_range(*c)) == sign(P.incircle_perturbed(*c))
+
+
+def test_in_range_gives_nan_only_where_big_integers_are_needed():
+    c = (1e300, 0.0, -1e300, 1e-300, 0.0, 1e300, 1e-300, -1e-300)
+    assert P.incircle_exact_in_range(*c) != P.incircle_exact_in_range(*c)
+    assert sign(P.incircle_exact(*c)) == naive.incircle_sign(*c)
+    assert not P.points_in_expansion_range(np.array(c).reshape(4, 2))

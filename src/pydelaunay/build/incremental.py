@@ -19,7 +19,9 @@ from numba import njit
 
 from ..mesh.topology import GHOST, flip, init_triangle, nxt, prv, split_edge, split_triangle
 from ..predicates import (incircle_filtered, incircle_filtered_unguarded, incircle_perturbed,
-                          orient2d_exact, orient2d_filtered, orient2d_filtered_unguarded)
+                          incircle_perturbed_in_range, orient2d_exact, orient2d_exact_in_range,
+                          orient2d_filtered, orient2d_filtered_unguarded,
+                          points_in_expansion_range)
 
 # kernel status codes
 OK = 0
@@ -34,38 +36,64 @@ STAT_NAMES = ("orient2d_calls", "orient2d_exact", "incircle_calls", "incircle_ex
               "flips", "walk_steps", "duplicates", "triangles_created")
 
 
-# The helpers below take coordinates, not arrays: passing an array into a helper makes numba
-# count references around every call, which cost half the run time in the hot loops.
+# The predicate helpers take coordinates, not arrays: passing an array into a helper makes
+# numba count references around every call, which cost half the run time in the hot loops.
+# Each returns the exact sign and 1 when the exact path was needed, else 0. They come in two
+# pairs, passed as arguments to the inlined walk and insertion (numba compiles one copy of
+# the loop per pair, on first use):
+# - "ordinary": for point sets whose nonzero coordinates are all >= 2^-180 in magnitude and
+#   within the range where expansion arithmetic is exact: filters without the underflow
+#   guard (which costs a fifth of the run time) and exact paths without big integers (which
+#   cost a fifth of the cold compile);
+# - "any": the guarded filters and the complete exact predicates, for every finite input.
 @njit(cache=True, inline="always")
-def _orient(ax, ay, bx, by, cx, cy, guarded):
-    """Exact orient2d of three points and 1 when the exact path was needed, else 0.
+def _orient_ordinary(ax, ay, bx, by, cx, cy):
+    d = orient2d_filtered_unguarded(ax, ay, bx, by, cx, cy)
+    if d != d:
+        return orient2d_exact_in_range(ax, ay, bx, by, cx, cy), 1
+    return d, 0
 
-    ``guarded=False`` skips the filter's underflow guard: only for point sets whose nonzero
-    coordinates all have magnitude >= 2^-180 (see ``coordinates_need_guard``).
-    """
-    if guarded:
-        d = orient2d_filtered(ax, ay, bx, by, cx, cy)
-    else:
-        d = orient2d_filtered_unguarded(ax, ay, bx, by, cx, cy)
+
+@njit(cache=True, inline="always")
+def _incircle_ordinary(ax, ay, bx, by, cx, cy, dx, dy):
+    d = incircle_filtered_unguarded(ax, ay, bx, by, cx, cy, dx, dy)
+    if d != d:
+        return incircle_perturbed_in_range(ax, ay, bx, by, cx, cy, dx, dy), 1
+    return d, 0
+
+
+@njit(cache=True, inline="always")
+def _orient_any(ax, ay, bx, by, cx, cy):
+    d = orient2d_filtered(ax, ay, bx, by, cx, cy)
     if d != d:
         return orient2d_exact(ax, ay, bx, by, cx, cy), 1
     return d, 0
 
 
 @njit(cache=True, inline="always")
-def _incircle(ax, ay, bx, by, cx, cy, dx, dy, guarded):
-    """Exact perturbed incircle and 1 when the exact path was needed, else 0."""
-    if guarded:
-        d = incircle_filtered(ax, ay, bx, by, cx, cy, dx, dy)
-    else:
-        d = incircle_filtered_unguarded(ax, ay, bx, by, cx, cy, dx, dy)
+def _incircle_any(ax, ay, bx, by, cx, cy, dx, dy):
+    d = incircle_filtered(ax, ay, bx, by, cx, cy, dx, dy)
     if d != d:
         return incircle_perturbed(ax, ay, bx, by, cx, cy, dx, dy), 1
     return d, 0
 
 
+@njit(cache=True)
+def points_are_ordinary(pts):
+    """Whether the "ordinary" predicates are exact on every call for these points: no
+    nonzero coordinate below 2^-180 (so no coordinate difference is small enough for the
+    filters' products to underflow) and no exponent spread that needs big integers."""
+    tiny = 2.0 ** -180
+    for i in range(pts.shape[0]):
+        for k in range(2):
+            a = abs(pts[i, k])
+            if a != 0.0 and a < tiny:
+                return False
+    return points_in_expansion_range(pts)
+
+
 @njit(cache=True, _nrt=False, inline="always")
-def _locate(pts, tv, tn, start, p, stats, guarded):
+def _locate(pts, tv, tn, start, p, stats, orient):
     """Walk from real triangle ``start`` towards ``p``.
 
     Returns ``(t, zeros, where)``: the triangle reached and how ``p`` sits in it.
@@ -99,7 +127,7 @@ def _locate(pts, tv, tn, start, p, stats, guarded):
         # the entry edge already has p strictly on this side: orient > 0, no need to test
         o0 = 1.0
         if entry != 0:
-            o0, x = _orient(x1, y1, x2, y2, px, py, guarded)
+            o0, x = orient(x1, y1, x2, y2, px, py)
             calls += 1
             exact += x
             if o0 < 0.0:
@@ -109,7 +137,7 @@ def _locate(pts, tv, tn, start, p, stats, guarded):
                 continue
         o1 = 1.0
         if entry != 1:
-            o1, x = _orient(x2, y2, x0, y0, px, py, guarded)
+            o1, x = orient(x2, y2, x0, y0, px, py)
             calls += 1
             exact += x
             if o1 < 0.0:
@@ -119,7 +147,7 @@ def _locate(pts, tv, tn, start, p, stats, guarded):
                 continue
         o2 = 1.0
         if entry != 2:
-            o2, x = _orient(x0, y0, x1, y1, px, py, guarded)
+            o2, x = orient(x0, y0, x1, y1, px, py)
             calls += 1
             exact += x
             if o2 < 0.0:
@@ -162,7 +190,7 @@ def _real_of_split(tv, t, t1, t2):
 
 
 @njit(cache=True, _nrt=False, inline="always")
-def insert_vertex(pts, tv, tn, ntri, p, start, stack, stats, dup_of, guarded):
+def insert_vertex(pts, tv, tn, ntri, p, start, stack, stats, dup_of, orient, incircle):
     """Insert vertex ``p`` into a Delaunay triangulation, keeping it Delaunay.
 
     ``ntri`` slots are in use and at least two more are free; ``stack`` holds at least the
@@ -170,7 +198,7 @@ def insert_vertex(pts, tv, tn, ntri, p, start, stack, stats, dup_of, guarded):
     new slot count and a real triangle incident to ``p`` (or, when ``p`` duplicates a vertex,
     recorded in ``dup_of[p]``, a triangle at that vertex).
     """
-    t, zeros, where = _locate(pts, tv, tn, start, p, stats, guarded)
+    t, zeros, where = _locate(pts, tv, tn, start, p, stats, orient)
     if zeros == 2:
         dup_of[p] = tv[4 * t + where]
         stats[S_DUPLICATES] += 1
@@ -226,12 +254,12 @@ def insert_vertex(pts, tv, tn, ntri, p, start, stack, stats, dup_of, guarded):
                 x, y = d, a
             else:
                 x, y = a, b
-            s, e = _orient(pts[x, 0], pts[x, 1], pts[y, 0], pts[y, 1], px, py, guarded)
+            s, e = orient(pts[x, 0], pts[x, 1], pts[y, 0], pts[y, 1], px, py)
             n_orient += 1
             n_orient_exact += e
         else:
-            s, e = _incircle(pts[a, 0], pts[a, 1], pts[b, 0], pts[b, 1],
-                             pts[d, 0], pts[d, 1], px, py, guarded)
+            s, e = incircle(pts[a, 0], pts[a, 1], pts[b, 0], pts[b, 1],
+                            pts[d, 0], pts[d, 1], px, py)
             n_incircle += 1
             n_incircle_exact += e
         if s > 0.0:
@@ -249,21 +277,8 @@ def insert_vertex(pts, tv, tn, ntri, p, start, stack, stats, dup_of, guarded):
     return ntri, start
 
 
-@njit(cache=True)
-def coordinates_need_guard(pts):
-    """Whether some nonzero coordinate is below 2^-180 in magnitude, so that coordinate
-    differences could be tiny enough for products in the filters to underflow."""
-    tiny = 2.0 ** -180
-    for i in range(pts.shape[0]):
-        for k in range(2):
-            a = abs(pts[i, k])
-            if a != 0.0 and a < tiny:
-                return True
-    return False
-
-
-@njit(cache=True)
-def _first_triangle(pts, stats):
+@njit(cache=True, inline="always")
+def _first_triangle(pts, stats, orient):
     """Indices of the first three non-collinear points in insertion order, counter-clockwise,
     or a status when there are none."""
     n = pts.shape[0]
@@ -277,8 +292,7 @@ def _first_triangle(pts, stats):
     if p1 < 0:
         return SINGLE_POINT, 0, 0, 0
     for i in range(p1 + 1, n):
-        o, e = _orient(pts[0, 0], pts[0, 1], pts[p1, 0], pts[p1, 1], pts[i, 0], pts[i, 1],
-                       True)
+        o, e = orient(pts[0, 0], pts[0, 1], pts[p1, 0], pts[p1, 1], pts[i, 0], pts[i, 1])
         stats[S_ORIENT] += 1
         stats[S_ORIENT_EXACT] += e
         if o > 0.0:
@@ -305,12 +319,13 @@ def triangulate_sorted(pts, labels):
     # each flip pushes two corners and pops one: the depth stays below the final degree of
     # the new vertex plus four, so n + 8 entries never overflow
     stack = np.empty(n + 8, dtype=np.int32)
-    status, ntri, a, b, c, dup_of, stats = start_triangulation(pts, tv, tn)
+    stats = np.zeros(len(STAT_NAMES), dtype=np.int64)
+    dup_of = np.full(n, -1, dtype=np.int32)
+    build = triangulate_ordinary if points_are_ordinary(pts) else triangulate_any
+    status, ntri = build(pts, tv, tn, stack, stats, dup_of)
+    del stack
     if status != OK:
         return status, None, None, None, dup_of, stats
-    insert = insert_all_guarded if coordinates_need_guard(pts) else insert_all
-    ntri = insert(pts, tv, tn, ntri, stack, stats, dup_of, a, b, c)
-    del stack
     m = count_real(tv, ntri)
     triangles = np.empty((m, 3), dtype=np.int32)
     neighbors = np.empty((m, 3), dtype=np.int32)
@@ -319,50 +334,43 @@ def triangulate_sorted(pts, labels):
     return status, triangles, neighbors, hull, dup_of, stats
 
 
-@njit(cache=True)
-def start_triangulation(pts, tv, tn):
-    """Write the first triangle of ``pts`` and its ghosts into ``tv``/``tn``. Returns
-    ``(status, ntri, a, b, c, dup_of, stats)``; ``a``, ``b``, ``c`` are its rows."""
-    n = pts.shape[0]
-    stats = np.zeros(len(STAT_NAMES), dtype=np.int64)
-    dup_of = np.full(n, -1, dtype=np.int32)
-    status, a, b, c = _first_triangle(pts, stats)
-    ntri = 0
-    if status == OK:
-        ntri = init_triangle(tv, tn, a, b, c)
-        stats[S_CREATED] += 4
-    return status, ntri, a, b, c, dup_of, stats
-
-
-# Two copies of the insertion loop, differing in one constant that LLVM folds away: the
-# filters' underflow guard costs a fifth of the run time, and is needed only when some
-# nonzero coordinate is below 2^-180. Numba compiles each copy on its first use, so ordinary
-# inputs never pay for compiling the guarded one. (Sharing the loop through one more inlined
-# function was measured: it adds 2.5 s to the cold compile, more than these few lines.)
+# Two entry points, one per pair of predicate helpers (see above). Sharing their few lines
+# through one more inlined function was measured: it adds 2.5 s to the cold compile.
 @njit(cache=True, _nrt=False)
-def insert_all(pts, tv, tn, ntri, stack, stats, dup_of, a, b, c):
-    """Insert every row but the first triangle's ``a``, ``b``, ``c``, in order, with the
-    unguarded filters (precondition: ``not coordinates_need_guard(pts)``). The insertion is
-    inlined here, in a function without reference counting, to keep the loop tight."""
+def triangulate_ordinary(pts, tv, tn, stack, stats, dup_of):
+    """Fill ``tv``/``tn`` (room for 2n triangles) with the ghost-closed Delaunay
+    triangulation of ``pts``, inserting rows in order; ``stack`` has n + 8 entries. Returns
+    ``(status, ntri)``. Precondition: ``points_are_ordinary(pts)``. Compiled without
+    reference counting and with the walk and insertion inlined, to keep the loop tight."""
+    status, a, b, c = _first_triangle(pts, stats, _orient_ordinary)
+    if status != OK:
+        return status, 0
+    ntri = init_triangle(tv, tn, a, b, c)
+    stats[S_CREATED] += 4
     start = 0
     for p in range(1, pts.shape[0]):
         if p == a or p == b or p == c:
             continue
         ntri, start = insert_vertex(pts, tv, tn, ntri, p, start, stack, stats, dup_of,
-                                    False)
-    return ntri
+                                    _orient_ordinary, _incircle_ordinary)
+    return OK, ntri
 
 
 @njit(cache=True, _nrt=False)
-def insert_all_guarded(pts, tv, tn, ntri, stack, stats, dup_of, a, b, c):
-    """``insert_all`` with the filters' underflow guard, for any finite input."""
+def triangulate_any(pts, tv, tn, stack, stats, dup_of):
+    """``triangulate_ordinary`` for any finite input (guarded filters, big integers)."""
+    status, a, b, c = _first_triangle(pts, stats, _orient_any)
+    if status != OK:
+        return status, 0
+    ntri = init_triangle(tv, tn, a, b, c)
+    stats[S_CREATED] += 4
     start = 0
     for p in range(1, pts.shape[0]):
         if p == a or p == b or p == c:
             continue
         ntri, start = insert_vertex(pts, tv, tn, ntri, p, start, stack, stats, dup_of,
-                                    True)
-    return ntri
+                                    _orient_any, _incircle_any)
+    return OK, ntri
 
 
 @njit(cache=True)

@@ -17,7 +17,10 @@ from .incircle import (incircle, incircle_exact, incircle_fast, incircle_filtere
 from .orient2d import (orient2d, orient2d_exact, orient2d_fast, orient2d_filtered,
                        orient2d_filtered_unguarded)
 from .orient3d import orient3d, orient3d_exact, orient3d_fast, orient3d_filtered
-from .perturb import incircle_perturbed
+from ._scaling import points_in_expansion_range
+from .incircle import incircle_exact_in_range, incircle_in_range
+from .orient2d import orient2d_exact_in_range, orient2d_in_range
+from .perturb import incircle_perturbed, incircle_perturbed_in_range
 
 __all__ = [
     "orient2d", "orient2d_exact", "orient2d_fast", "orient2d_filtered",
@@ -25,5 +28,7 @@ __all__ = [
     "incircle", "incircle_exact", "incircle_fast", "incircle_filtered",
     "incircle_filtered_unguarded",
     "orient3d", "orient3d_exact", "orient3d_fast", "orient3d_filtered",
-    "incircle_perturbed",
+    "incircle_perturbed", "incircle_perturbed_in_range", "incircle_in_range",
+    "incircle_exact_in_range", "orient2d_in_range", "orient2d_exact_in_range",
+    "points_in_expansion_range",
 ]

@@ -70,3 +70,23 @@ def choose_scale(coords, gmin, mmax):
     if k_hi < 0:
         return RESCALE, k_hi
     return IN_RANGE, 0
+
+
+@njit(cache=True)
+def points_in_expansion_range(pts):
+    """Whether every orient2d and incircle call on rows of the finite (n, 2) array ``pts``
+    is decided without big integers. A call needs them only when its own largest and smallest
+    nonzero inputs are too far apart (``choose_scale`` returns BIGNUM); the whole set's
+    extremes bound every call's, so testing them once suffices (degree 4 is the stricter)."""
+    amax = 0.0
+    amin = math.inf
+    for i in range(pts.shape[0]):
+        for k in range(2):
+            a = abs(pts[i, k])
+            if a > amax:
+                amax = a
+            if a != 0.0 and a < amin:
+                amin = a
+    if amax == 0.0:
+        return True
+    return choose_scale((amax, amin), G_MIN_4, M_MAX_4)[0] != BIGNUM

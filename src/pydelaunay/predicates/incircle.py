@@ -376,6 +376,21 @@ def incircle_exact(ax, ay, bx, by, cx, cy, dx, dy):
     """Exact sign for every finite input; no filter needed in front.  NaN for inf/NaN input."""
     ax, ay, bx, by = float(ax), float(ay), float(bx), float(by)
     cx, cy, dx, dy = float(cx), float(cy), float(dx), float(dy)
+    det = incircle_exact_in_range(ax, ay, bx, by, cx, cy, dx, dy)
+    if det != det and choose_scale((ax, ay, bx, by, cx, cy, dx, dy), G_MIN_4,
+                                   M_MAX_4)[0] == BIGNUM:
+        return _bignum(ax, ay, bx, by, cx, cy, dx, dy)
+    return det
+
+
+@njit(cache=True, _nrt=True)  # allocates: callers compiled with _nrt=False
+def incircle_exact_in_range(ax, ay, bx, by, cx, cy, dx, dy):
+    """``incircle_exact`` without the big-integer fallback: NaN where only big integers
+    could decide (an exponent spread too wide for expansion arithmetic, see
+    ``_scaling.points_in_expansion_range``) and for inf/NaN input. Kernels whose whole point
+    set is in range call this, so that they never compile the big integers."""
+    ax, ay, bx, by = float(ax), float(ay), float(bx), float(by)
+    cx, cy, dx, dy = float(cx), float(cy), float(dx), float(dy)
     h0, t0 = two_sum(ax, -dx)
     h1, t1 = two_sum(ay, -dy)
     h2, t2 = two_sum(bx, -dx)
@@ -398,7 +413,7 @@ def incircle_exact(ax, ay, bx, by, cx, cy, dx, dy):
         dx = math.ldexp(dx, k)
         dy = math.ldexp(dy, k)
     elif status == BIGNUM:
-        return _bignum(ax, ay, bx, by, cx, cy, dx, dy)
+        return math.nan
     elif status == ALL_ZERO:
         return 0.0
     elif status == NOT_FINITE:
@@ -419,3 +434,15 @@ def incircle(ax, ay, bx, by, cx, cy, dx, dy):
     if det == det:
         return det
     return incircle_exact(ax, ay, bx, by, cx, cy, dx, dy)
+
+
+@njit(cache=True, _nrt=True)  # allocates: callers compiled with _nrt=False
+def incircle_in_range(ax, ay, bx, by, cx, cy, dx, dy):
+    """``incircle`` for inputs in the expansion range (NaN outside it, see
+    ``incircle_exact_in_range``)."""
+    ax, ay, bx, by = float(ax), float(ay), float(bx), float(by)
+    cx, cy, dx, dy = float(cx), float(cy), float(dx), float(dy)
+    det = incircle_filtered(ax, ay, bx, by, cx, cy, dx, dy)
+    if det == det:
+        return det
+    return incircle_exact_in_range(ax, ay, bx, by, cx, cy, dx, dy)

@@ -207,6 +207,17 @@ def _bignum(ax, ay, bx, by, cx, cy):
 def orient2d_exact(ax, ay, bx, by, cx, cy):
     """Exact sign for every finite input; no filter needed in front.  NaN for inf/NaN input."""
     ax, ay, bx, by, cx, cy = float(ax), float(ay), float(bx), float(by), float(cx), float(cy)
+    det = orient2d_exact_in_range(ax, ay, bx, by, cx, cy)
+    if det != det and choose_scale((ax, ay, bx, by, cx, cy), G_MIN_2, M_MAX_2)[0] == BIGNUM:
+        return _bignum(ax, ay, bx, by, cx, cy)
+    return det
+
+
+@njit(cache=True, _nrt=True)  # allocates: callers compiled with _nrt=False
+def orient2d_exact_in_range(ax, ay, bx, by, cx, cy):
+    """``orient2d_exact`` without the big-integer fallback: NaN where only big integers
+    could decide and for inf/NaN input (see ``incircle_exact_in_range``)."""
+    ax, ay, bx, by, cx, cy = float(ax), float(ay), float(bx), float(by), float(cx), float(cy)
     acx, acx_t = two_sum(ax, -cx)
     bcx, bcx_t = two_sum(bx, -cx)
     acy, acy_t = two_sum(ay, -cy)
@@ -224,7 +235,7 @@ def orient2d_exact(ax, ay, bx, by, cx, cy):
         cx = math.ldexp(cx, k)
         cy = math.ldexp(cy, k)
     elif status == BIGNUM:
-        return _bignum(ax, ay, bx, by, cx, cy)
+        return math.nan
     elif status == ALL_ZERO:
         return 0.0
     elif status == NOT_FINITE:
@@ -244,3 +255,13 @@ def orient2d(ax, ay, bx, by, cx, cy):
     if det == det:
         return det
     return orient2d_exact(ax, ay, bx, by, cx, cy)
+
+
+@njit(cache=True, _nrt=True)  # allocates: callers compiled with _nrt=False
+def orient2d_in_range(ax, ay, bx, by, cx, cy):
+    """``orient2d`` for inputs in the expansion range (NaN outside it)."""
+    ax, ay, bx, by, cx, cy = float(ax), float(ay), float(bx), float(by), float(cx), float(cy)
+    det = orient2d_filtered(ax, ay, bx, by, cx, cy)
+    if det == det:
+        return det
+    return orient2d_exact_in_range(ax, ay, bx, by, cx, cy)

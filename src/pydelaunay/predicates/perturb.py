@@ -14,13 +14,44 @@ of the arguments: a cyclic shift of a, b, c keeps the sign, a swap of two of the
 """
 from numba import njit
 
-from .incircle import incircle
-from .orient2d import orient2d
+from .incircle import incircle, incircle_in_range
+from .orient2d import orient2d, orient2d_in_range
 
 
 @njit(cache=True)
 def _lex_greater(px, py, qx, qy):
     return px > qx or (px == qx and py > qy)
+
+
+@njit(cache=True, inline="always")
+def _tie_order(ax, ay, bx, by, cx, cy, dx, dy):
+    """The four points (0 = a, ..., 3 = d) in decreasing lexicographic order; equal points
+    in argument order."""
+    xs = (ax, bx, cx, dx)
+    ys = (ay, by, cy, dy)
+    # rank[i] = number of points that come before point i in decreasing lexicographic order
+    rank = [0, 0, 0, 0]
+    for i in range(4):
+        for j in range(4):
+            if j != i and (_lex_greater(xs[j], ys[j], xs[i], ys[i])
+                           or (xs[j] == xs[i] and ys[j] == ys[i] and j < i)):
+                rank[i] += 1
+    order = [0, 0, 0, 0]
+    for i in range(4):
+        order[rank[i]] = i
+    return order
+
+
+@njit(cache=True, inline="always")
+def _term_points(i, ax, ay, bx, by, cx, cy, dx, dy):
+    """The sign and the three points of the perturbation term of point ``i`` (see above)."""
+    if i == 3:
+        return 1.0, ax, ay, bx, by, cx, cy
+    if i == 0:
+        return -1.0, dx, dy, bx, by, cx, cy
+    if i == 1:
+        return -1.0, ax, ay, dx, dy, cx, cy
+    return -1.0, ax, ay, bx, by, dx, dy
 
 
 @njit(cache=True, _nrt=True)  # allocates: callers compiled with _nrt=False
@@ -37,27 +68,26 @@ def incircle_perturbed(ax, ay, bx, by, cx, cy, dx, dy):
     det = incircle(ax, ay, bx, by, cx, cy, dx, dy)
     if det != 0.0:
         return det
-    xs = (ax, bx, cx, dx)
-    ys = (ay, by, cy, dy)
-    # rank[i] = number of points that come before point i in decreasing lexicographic order
-    rank = [0, 0, 0, 0]
-    for i in range(4):
-        for j in range(4):
-            if j != i and (_lex_greater(xs[j], ys[j], xs[i], ys[i])
-                           or (xs[j] == xs[i] and ys[j] == ys[i] and j < i)):
-                rank[i] += 1
-    for position in range(4):
-        for i in range(4):
-            if rank[i] != position:
-                continue
-            if i == 3:
-                term = orient2d(ax, ay, bx, by, cx, cy)
-            elif i == 0:
-                term = -orient2d(dx, dy, bx, by, cx, cy)
-            elif i == 1:
-                term = -orient2d(ax, ay, dx, dy, cx, cy)
-            else:
-                term = -orient2d(ax, ay, bx, by, dx, dy)
-            if term != 0.0:
-                return term
+    for i in _tie_order(ax, ay, bx, by, cx, cy, dx, dy):
+        s, px, py, qx, qy, rx, ry = _term_points(i, ax, ay, bx, by, cx, cy, dx, dy)
+        term = s * orient2d(px, py, qx, qy, rx, ry)
+        if term != 0.0:
+            return term
+    return 0.0
+
+
+@njit(cache=True, _nrt=True)  # allocates: callers compiled with _nrt=False
+def incircle_perturbed_in_range(ax, ay, bx, by, cx, cy, dx, dy):
+    """``incircle_perturbed`` for inputs in the expansion range, without the big-integer
+    fallback (NaN where it would be needed; see ``incircle_exact_in_range``)."""
+    ax, ay, bx, by = float(ax), float(ay), float(bx), float(by)
+    cx, cy, dx, dy = float(cx), float(cy), float(dx), float(dy)
+    det = incircle_in_range(ax, ay, bx, by, cx, cy, dx, dy)
+    if det != 0.0:
+        return det
+    for i in _tie_order(ax, ay, bx, by, cx, cy, dx, dy):
+        s, px, py, qx, qy, rx, ry = _term_points(i, ax, ay, bx, by, cx, cy, dx, dy)
+        term = s * orient2d_in_range(px, py, qx, qy, rx, ry)
+        if term != 0.0:
+            return term
     return 0.0

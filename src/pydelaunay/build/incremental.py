@@ -83,13 +83,17 @@ def points_are_ordinary(pts):
     """Whether the "ordinary" predicates are exact on every call for these points: no
     nonzero coordinate below 2^-180 (so no coordinate difference is small enough for the
     filters' products to underflow) and no exponent spread that needs big integers."""
-    tiny = 2.0 ** -180
-    for i in range(pts.shape[0]):
-        for k in range(2):
-            a = abs(pts[i, k])
-            if a != 0.0 and a < tiny:
-                return False
-    return points_in_expansion_range(pts)
+    # one branch-free pass: the smallest nonzero magnitude (zeros count as +inf) and the largest
+    low = np.inf
+    high = 0.0
+    flat = pts.ravel()
+    for i in range(flat.shape[0]):
+        a = abs(flat[i])
+        high = max(high, a)
+        low = min(low, a if a != 0.0 else np.inf)
+    if high == 0.0:
+        return True
+    return low >= 2.0 ** -180 and points_in_expansion_range(np.array([[high, low]]))
 
 
 @njit(cache=True, _nrt=False, inline="always")

@@ -8,7 +8,7 @@ Preconditions the routines do not check: round-to-nearest-even double arithmetic
 no overflow, and no product that loses bits to underflow.  The callers establish the last two by
 rescaling (see ``_scaling.py``); sums never lose bits, even among denormals.
 
-Never compile this module with ``fastmath``: re-association destroys ``two_sum``.
+Never compile this module with fast-math flags: re-association destroys ``two_sum``.
 """
 from llvmlite import ir
 from numba import njit, types

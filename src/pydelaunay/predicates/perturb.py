@@ -54,6 +54,19 @@ def _term_points(i, ax, ay, bx, by, cx, cy, dx, dy):
     return -1.0, ax, ay, bx, by, dx, dy
 
 
+@njit(cache=True, inline="always")
+def _perturbed(ax, ay, bx, by, cx, cy, dx, dy, incircle_sign, orient_sign):
+    det = incircle_sign(ax, ay, bx, by, cx, cy, dx, dy)
+    if det != 0.0:
+        return det
+    for i in _tie_order(ax, ay, bx, by, cx, cy, dx, dy):
+        s, px, py, qx, qy, rx, ry = _term_points(i, ax, ay, bx, by, cx, cy, dx, dy)
+        term = s * orient_sign(px, py, qx, qy, rx, ry)
+        if term != 0.0:
+            return term
+    return 0.0
+
+
 @njit(cache=True, _nrt=True)  # allocates: callers compiled with _nrt=False
 def incircle_perturbed(ax, ay, bx, by, cx, cy, dx, dy):
     """Sign of incircle when it is nonzero; otherwise the symbolic tie-break above.
@@ -63,31 +76,13 @@ def incircle_perturbed(ax, ay, bx, by, cx, cy, dx, dy):
     equal points are taken in argument order, so the result is deterministic but not
     argument-order independent.
     """
-    ax, ay, bx, by = float(ax), float(ay), float(bx), float(by)
-    cx, cy, dx, dy = float(cx), float(cy), float(dx), float(dy)
-    det = incircle(ax, ay, bx, by, cx, cy, dx, dy)
-    if det != 0.0:
-        return det
-    for i in _tie_order(ax, ay, bx, by, cx, cy, dx, dy):
-        s, px, py, qx, qy, rx, ry = _term_points(i, ax, ay, bx, by, cx, cy, dx, dy)
-        term = s * orient2d(px, py, qx, qy, rx, ry)
-        if term != 0.0:
-            return term
-    return 0.0
+    return _perturbed(float(ax), float(ay), float(bx), float(by), float(cx), float(cy),
+                      float(dx), float(dy), incircle, orient2d)
 
 
 @njit(cache=True, _nrt=True)  # allocates: callers compiled with _nrt=False
 def incircle_perturbed_in_range(ax, ay, bx, by, cx, cy, dx, dy):
     """``incircle_perturbed`` for inputs in the expansion range, without the big-integer
     fallback (NaN where it would be needed; see ``incircle_exact_in_range``)."""
-    ax, ay, bx, by = float(ax), float(ay), float(bx), float(by)
-    cx, cy, dx, dy = float(cx), float(cy), float(dx), float(dy)
-    det = incircle_in_range(ax, ay, bx, by, cx, cy, dx, dy)
-    if det != 0.0:
-        return det
-    for i in _tie_order(ax, ay, bx, by, cx, cy, dx, dy):
-        s, px, py, qx, qy, rx, ry = _term_points(i, ax, ay, bx, by, cx, cy, dx, dy)
-        term = s * orient2d_in_range(px, py, qx, qy, rx, ry)
-        if term != 0.0:
-            return term
-    return 0.0
+    return _perturbed(float(ax), float(ay), float(bx), float(by), float(cx), float(cy),
+                      float(dx), float(dy), incircle_in_range, orient2d_in_range)

@@ -11,6 +11,8 @@ rescaling (see ``_scaling.py``); sums never lose bits, even among denormals.
 Never compile this module with fast-math flags: re-association destroys ``two_sum``.
 """
 from llvmlite import ir
+import math
+
 from numba import njit, types
 from numba.extending import intrinsic
 
@@ -203,3 +205,15 @@ def cross_expansion(ux, uy, vx, vy, out):
             out[n] = h
             n += 1
     return n
+
+
+@njit(cache=True, inline="always")
+def is_tiny(t, tiny):
+    """True for a nonzero t below ``tiny`` in magnitude: products with it could underflow."""
+    return t != 0.0 and abs(t) < tiny
+
+
+@njit(cache=True, inline="always")
+def is_int(x, d):
+    """x = d * 2^k is an integer and did not underflow to 0 (the dyadic paths' test)."""
+    return x == math.floor(x) and (x != 0.0 or d == 0.0)

@@ -30,8 +30,8 @@ from numba import njit
 
 from . import _bignum as bn
 from ._arith import (binade, cross_expansion, diff_expansion, expansion_negate,
-                     expansion_product, expansion_scale, expansion_sum, expansion_top, pow2,
-                     two_product, two_sum)
+                     expansion_product, expansion_scale, expansion_sum, expansion_top, is_int,
+                     is_tiny, pow2, two_product, two_sum)
 from ._scaling import (ALL_ZERO, BIGNUM, G_MIN_4, M_MAX_4, NOT_FINITE, RESCALE,
                        choose_scale)
 
@@ -59,11 +59,6 @@ def incircle_fast(ax, ay, bx, by, cx, cy, dx, dy):
     clift = cdx * cdx + cdy * cdy
     return (alift * (bdx * cdy - cdx * bdy) + blift * (cdx * ady - adx * cdy)
             + clift * (adx * bdy - bdx * ady))
-
-
-@njit(cache=True)
-def _tiny(t):
-    return t != 0.0 and abs(t) < TINY_A
 
 
 @njit(cache=True, inline="always")
@@ -107,8 +102,9 @@ def _stage_a(ax, ay, bx, by, cx, cy, dx, dy, guard):
                  + (abs(adxbdy) + abs(bdxady)) * clift)
     errbound = ERRBOUND_A * permanent
     if det > errbound or -det > errbound:
-        if not guard or not (_tiny(adx) or _tiny(ady) or _tiny(bdx) or _tiny(bdy)
-                             or _tiny(cdx) or _tiny(cdy)):
+        if not guard or not (is_tiny(adx, TINY_A) or is_tiny(ady, TINY_A)
+                             or is_tiny(bdx, TINY_A) or is_tiny(bdy, TINY_A)
+                             or is_tiny(cdx, TINY_A) or is_tiny(cdy, TINY_A)):
             return det
     return math.nan
 
@@ -144,17 +140,11 @@ def _dyadic(adx, ady, bdx, bdy, cdx, cdy):
     by = bdy * f
     cx = cdx * f
     cy = cdy * f
-    if not (_is_int(ax, adx) and _is_int(ay, ady) and _is_int(bx, bdx) and _is_int(by, bdy)
-            and _is_int(cx, cdx) and _is_int(cy, cdy)):
+    if not (is_int(ax, adx) and is_int(ay, ady) and is_int(bx, bdx) and is_int(by, bdy)
+            and is_int(cx, cdx) and is_int(cy, cdy)):
         return math.nan
     return ((ax * ax + ay * ay) * (bx * cy - cx * by) + (bx * bx + by * by) * (cx * ay - ax * cy)
             + (cx * cx + cy * cy) * (ax * by - bx * ay))
-
-
-@njit(cache=True, inline="always")
-def _is_int(x, d):
-    """x = d * 2^k is an integer and did not underflow to 0 (see the derivation above)."""
-    return x == math.floor(x) and (x != 0.0 or d == 0.0)
 
 
 # --- stage B: compensated evaluation with a rigorous bound -------------------------------------

@@ -14,7 +14,7 @@ from numba import njit
 
 from . import _bignum as bn
 from ._arith import (diff_expansion, expansion_negate, expansion_product, expansion_sum,
-                     expansion_top, two_product, two_sum, binade, pow2)
+                     expansion_top, is_int, is_tiny, two_product, two_sum, binade, pow2)
 from ._scaling import (ALL_ZERO, BIGNUM, G_MIN_2, M_MAX_2, NOT_FINITE, RESCALE,
                        choose_scale)
 
@@ -31,12 +31,6 @@ def orient2d_fast(ax, ay, bx, by, cx, cy):
     """Plain double evaluation: fast, not robust."""
     ax, ay, bx, by, cx, cy = float(ax), float(ay), float(bx), float(by), float(cx), float(cy)
     return (ax - cx) * (by - cy) - (ay - cy) * (bx - cx)
-
-
-@njit(cache=True)
-def _tiny(t, tiny):
-    """True for a nonzero t whose products could underflow."""
-    return t != 0.0 and abs(t) < tiny
 
 
 @njit(cache=True, inline="always")
@@ -67,8 +61,8 @@ def _stage_a(ax, ay, bx, by, cx, cy, guard):
     det = detleft - detright
     errbound = ERRBOUND_A * (abs(detleft) + abs(detright))
     if det > errbound or -det > errbound:
-        if not guard or not (_tiny(acx, TINY_A) or _tiny(bcx, TINY_A) or _tiny(acy, TINY_A)
-                             or _tiny(bcy, TINY_A)):
+        if not guard or not (is_tiny(acx, TINY_A) or is_tiny(bcx, TINY_A)
+                             or is_tiny(acy, TINY_A) or is_tiny(bcy, TINY_A)):
             return det
     return math.nan
 
@@ -114,14 +108,9 @@ def _dyadic(acx, bcx, acy, bcy):
     bx = bcx * f
     ay = acy * f
     by = bcy * f
-    if not (_is_int(ax, acx) and _is_int(bx, bcx) and _is_int(ay, acy) and _is_int(by, bcy)):
+    if not (is_int(ax, acx) and is_int(bx, bcx) and is_int(ay, acy) and is_int(by, bcy)):
         return math.nan
     return ax * by - ay * bx
-
-
-@njit(cache=True, inline="always")
-def _is_int(x, d):
-    return x == math.floor(x) and (x != 0.0 or d == 0.0)
 
 
 # Stage B.  det = (h + t) cross products, h the rounded differences, |t| <= eps |h|.  With

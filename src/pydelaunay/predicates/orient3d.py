@@ -17,7 +17,7 @@ from numba import njit
 
 from . import _bignum as bn
 from ._arith import (diff_expansion, expansion_negate, expansion_product, expansion_sum,
-                     expansion_top)
+                     expansion_top, is_tiny)
 from ._scaling import (ALL_ZERO, BIGNUM, G_MIN_3, M_MAX_3, NOT_FINITE, RESCALE,
                        choose_scale)
 
@@ -47,11 +47,6 @@ def orient3d_fast(ax, ay, az, bx, by, bz, cx, cy, cz, dx, dy, dz):
             + cdz * (adx * bdy - bdx * ady))
 
 
-@njit(cache=True)
-def _tiny(t):
-    return t != 0.0 and abs(t) < TINY_A
-
-
 @njit(cache=True, inline="always")
 def orient3d_filtered(ax, ay, az, bx, by, bz, cx, cy, cz, dx, dy, dz):
     """The double determinant if its sign is certified by the error bound, else NaN."""
@@ -77,8 +72,9 @@ def orient3d_filtered(ax, ay, az, bx, by, bz, cx, cy, cz, dx, dy, dz):
                  + (abs(adxbdy) + abs(bdxady)) * abs(cdz))
     errbound = ERRBOUND_A * permanent
     if det > errbound or -det > errbound:
-        if not (_tiny(adx) or _tiny(bdx) or _tiny(cdx) or _tiny(ady) or _tiny(bdy)
-                or _tiny(cdy) or _tiny(adz) or _tiny(bdz) or _tiny(cdz)):
+        if not (is_tiny(adx, TINY_A) or is_tiny(bdx, TINY_A) or is_tiny(cdx, TINY_A)
+                or is_tiny(ady, TINY_A) or is_tiny(bdy, TINY_A) or is_tiny(cdy, TINY_A)
+                or is_tiny(adz, TINY_A) or is_tiny(bdz, TINY_A) or is_tiny(cdz, TINY_A)):
             return det
     return math.nan
 

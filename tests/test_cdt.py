@@ -1,6 +1,7 @@
 """pydelaunay.triangulate: constrained Delaunay triangulation of hand-made tricky PSLGs,
 against check(), exact oracles, Triangle (where the CDT is unique) and hypothesis."""
 import warnings
+from fractions import Fraction
 
 import numpy as np
 import pytest
@@ -302,10 +303,12 @@ def test_property_random_pslgs_check(points, pairs):
     assert area(mesh) > 0
 
 
-@pytest.mark.parametrize("seed", [9, 13, 29, 33])
+@pytest.mark.parametrize("seed", [9, 13, 29, 33, 72, 89])
 def test_crossings_on_a_decimal_grid(seed):
     # regression: on 0.1-spaced points (not exact binary fractions) rounded crossings land
-    # beside needle triangles and crossed pieces get unmarked; each must be legalized again
+    # beside needle triangles and crossed pieces get unmarked; each must be legalized again.
+    # 72, 89: two segments on one line (in decimals) overlap within the snap, and a later
+    # crossing bends the shared pieces: the coverage check must accept that bend
     rng = np.random.default_rng(seed)
     n = int(rng.integers(10, 200))
     p = rng.integers(0, 20, (n, 2)).astype(float) * 0.1
@@ -327,3 +330,23 @@ def test_many_crossings_within_the_budget():
     segs = segs[segs[:, 0] != segs[:, 1]]
     mesh = pydelaunay.triangulate(pts, segs, convex_hull=True).check()
     assert mesh.steiner.size > 20000
+
+
+def test_segment_through_a_decimal_grid_vertex_is_routed_through_it():
+    # (0.3, 1.8) -> (1.5, 0.6) passes through (1.4, 0.7) in exact decimals; in doubles it
+    # misses the vertex by about 1e-16. It is routed through the vertex (a recorded bend)
+    # instead of leaving needle triangles of that width beside it
+    p = np.array([[0.3, 1.8], [1.5, 0.6], [14 * 0.1, 7 * 0.1], [0.0, 0.0], [2.0, 2.0]])
+    x0, y0 = (Fraction(v) for v in p[0])
+    x1, y1 = (Fraction(v) for v in p[1])
+    x2, y2 = (Fraction(v) for v in p[2])
+    assert (x1 - x0) * (y2 - y0) - (y1 - y0) * (x2 - x0) != 0     # not exactly on it
+    mesh = pydelaunay.triangulate(p, [[0, 1]], convex_hull=True).check()
+    pieces = {tuple(sorted(e)) for e in mesh.segments.tolist()}
+    assert pieces == {(0, 2), (1, 2)}
+    assert [2, 0] in mesh.bends.tolist()
+    # a vertex well off the segment (1e-6 of its length) is not
+    q = p.copy()
+    q[2] = [1.4, 0.7 + 2e-6]
+    mesh = pydelaunay.triangulate(q, [[0, 1]], convex_hull=True).check()
+    assert sorted(mesh.segments[0].tolist()) == [0, 1] and len(mesh.segments) == 1

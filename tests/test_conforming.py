@@ -220,3 +220,29 @@ def test_hypothesis_small_pslgs(points, pairs, scale):
     m = _full_check(triangulate(pts, np.array(seg, dtype=np.int64).reshape(-1, 2),
                                 conforming=True, convex_hull=True))
     assert m.points.shape[0] >= n
+
+
+def _decimal_grid_pslg(seed):
+    rng = np.random.default_rng(seed)
+    n = int(rng.integers(10, 200))
+    p = np.unique(rng.integers(0, 20, (n, 2)).astype(float) * 0.1, axis=0)
+    k = int(rng.integers(1, max(2, len(p) // 4)))
+    s = rng.integers(0, len(p), (k, 2))
+    s = s[s[:, 0] != s[:, 1]]
+    return p, np.unique(np.sort(s, axis=1), axis=0)
+
+
+@pytest.mark.parametrize("seed", [13, 50, 55, 72])
+def test_decimal_grid_with_crossings(seed):
+    # regressions: on 0.1-spaced points two segments cross a rounding error from a grid
+    # vertex they both (mathematically) pass through; conforming split towards it until no
+    # double fitted ("no valid split point"), and a rounded split point off its segment left
+    # an illegal edge at the new vertex (not constrained Delaunay)
+    p, s = _decimal_grid_pslg(seed)
+    import warnings
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")          # nothing left unsplit either
+        m = triangulate(p, s, convex_hull=True, conforming=True)
+    m.check()
+    _every_edge_delaunay(m)
+    assert m.unsplit_subsegments.shape == (0, 2)

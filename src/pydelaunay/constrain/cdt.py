@@ -43,6 +43,7 @@ class Internal:
     ordinary: bool = True
     dup_of: np.ndarray = None     # internal id -> internal id of the equal vertex, or -1
     pieces: np.ndarray = None     # segment -> its number of edges
+    unsplit: np.ndarray = None    # (k, 2) conforming: subsegments no split point fitted
 
 
 @njit(cache=True)

@@ -43,17 +43,19 @@ from ..build.incremental import (_incircle_any, _incircle_ordinary, _orient_any,
 from ..mesh.topology import GHOST, nxt, prv
 from ..predicates import in_diametral_circle
 from .cdt import SNAP, _grow
+from .cavity import legalize
 from .edit import NEED_ROOM, OK, c_split_edge, legalize_around
 
 TOO_MANY_STEINER = 4    # the Steiner point budget ran out
-NO_SPLIT_POINT = 5      # no rounded point along a subsegment gave valid triangles
+NO_SPLIT_POINT = 5      # no rounded point along a subsegment gave valid triangles (kept whole)
+STACK_FULL = 6          # Lawson's flips after a split outgrew their stack (never expected)
 
 # counters
 (C_SPLITS, C_SHELL_SPLITS, C_RETRIES, C_DIAMETRAL, C_FLIPS, C_POPPED,
- C_HULL_KEPT, C_REROUTED) = range(8)
+ C_HULL_KEPT, C_REROUTED, C_KEPT) = range(9)
 STAT_NAMES = ("conforming_splits", "conforming_shell_splits", "conforming_retries",
               "conforming_diametral_calls", "conforming_flips", "conforming_queue_pops",
-              "conforming_hull_kept", "conforming_rerouted")
+              "conforming_hull_kept", "conforming_rerouted", "conforming_unsplit_tries")
 
 # _split_point outcomes
 SPLIT, NO_POINT, HULL_KEPT = 0, 1, 2
@@ -233,7 +235,8 @@ def _reroute(pts, tv, tn, tc, vt, c, stack, stats, orient, incircle):
     """Route the subsegment opposite ``c`` through its apex ``tv[c]``: the apex's two
     sides become the segment's pieces, the old edge is freed and legalized (Lawson flips
     around the apex). Returns ``(apex, segment)``, or ``(-1, -1)`` when a side is already
-    another segment's piece (left to the caller's error)."""
+    another segment's piece (left to the caller's error), ``(-2, segment)`` when the flip
+    stack ran out."""
     t = c >> 2
     k = c - 4 * t
     apex = tv[c]
@@ -249,15 +252,41 @@ def _reroute(pts, tv, tn, tc, vt, c, stack, stats, orient, incircle):
     tc[c2] = sid
     tc[tn[c2]] = sid
     stack[0] = c
-    _legalize(pts, tv, tn, tc, vt, apex, stack, 1, stats, orient, incircle)
+    if not _legalize(pts, tv, tn, tc, vt, apex, stack, 1, stats, orient, incircle):
+        return -2, sid
     return apex, sid
 
 
 @njit(inline="always")
 def _legalize(pts, tv, tn, tc, vt, v, stack, sp, stats, orient, incircle):
     """``edit.legalize_around``, counting its flips; a constrained edge stays (its own
-    encroachment test decides)."""
+    encroachment test decides). Then Lawson's flips from every edge of ``v``'s star: a
+    rounded split point lies beside its segment, not on it, and then an edge *at* ``v``
+    can be illegal too (the far end of the old subsegment falls inside the circle of the
+    needle on the side the point leaned away from), which the flips opposite ``v`` never
+    look at. Returns False when the flip stack ran out of room."""
     stats[C_FLIPS] += legalize_around(pts, tv, tn, tc, vt, v, stack, sp, orient, incircle)
+    c = vt[v]
+    t0 = c >> 2
+    t = t0
+    k = c - 4 * t
+    sp = 0
+    room = stack.shape[0]
+    while sp + 3 <= room:
+        stack[sp] = 4 * t + k
+        stack[sp + 1] = 4 * t + nxt(k)
+        stack[sp + 2] = 4 * t + prv(k)
+        sp += 3
+        e = tn[4 * t + prv(k)]
+        t = e >> 2
+        k = prv(e - 4 * t)
+        if t == t0:
+            break
+    flips, _calls = legalize(pts, tv, tn, tc, vt, stack, sp, room, incircle)
+    if flips < 0:
+        return False
+    stats[C_FLIPS] += flips
+    return True
 
 
 @njit(cache=True)
@@ -295,7 +324,8 @@ def conform(pts, nv, tv, tn, tc, vt, ntri, qa, qb, nq, center, alive, bend_v, be
     Stale entries (edges split since) are skipped. Returns ``(status, nv, ntri, nq,
     nbend)``: OK when the queue is empty; NEED_ROOM before a split that might not fit
     (state consistent: grow the arrays and call again); TOO_MANY_STEINER after ``max_new``
-    new vertices in this call; NO_SPLIT_POINT when no rounded point fits.
+    new vertices in this call; STACK_FULL when the flips after a split outgrew their stack.
+    A subsegment that no rounded point can split is left whole (see :func:`encroached_left`).
     """
     capv = pts.shape[0]
     capt = tv.shape[0] // 4
@@ -324,6 +354,8 @@ def conform(pts, nv, tv, tn, tc, vt, ntri, qa, qb, nq, center, alive, bend_v, be
         apex = -1
         if near:
             apex, sid = _reroute(pts, tv, tn, tc, vt, ce, stack, stats, orient, incircle)
+            if apex == -2:
+                return STACK_FULL, nv, ntri, nq, nbend
         if apex < 0:
             outcome, vx, vy = _split_point(pts, tv, tn, c, center, flush, stats, orient)
             if outcome == HULL_KEPT:
@@ -332,8 +364,15 @@ def conform(pts, nv, tv, tn, tc, vt, ntri, qa, qb, nq, center, alive, bend_v, be
             if outcome == NO_POINT and not near and alive[c >> 2] == alive[tn[c] >> 2]:
                 apex, sid = _reroute(pts, tv, tn, tc, vt, ce, stack, stats, orient,
                                      incircle)
-            if outcome == NO_POINT and apex < 0:
-                return NO_SPLIT_POINT, nv, ntri, nq + 1, nbend
+            if outcome == NO_POINT and apex == -1:
+                # why: a subsegment a few ulps long, in a bend of rounded split points,
+                # may have no double on either side that keeps all four triangles
+                # counter-clockwise; it stays whole (the mesh stays constrained Delaunay
+                # and the caller lists what is left encroached)
+                stats[C_KEPT] += 1
+                continue
+        if apex == -2:
+            return STACK_FULL, nv, ntri, nq, nbend
         if apex >= 0:
             bend_v[nbend] = apex
             bend_s[nbend] = sid
@@ -364,7 +403,8 @@ def conform(pts, nv, tv, tn, tc, vt, ntri, qa, qb, nq, center, alive, bend_v, be
         stack[1] = 4 * t3 + 2
         stack[2] = 4 * u + 2
         stack[3] = 4 * t4 + 2
-        _legalize(pts, tv, tn, tc, vt, v, stack, 4, stats, orient, incircle)
+        if not _legalize(pts, tv, tn, tc, vt, v, stack, 4, stats, orient, incircle):
+            return STACK_FULL, nv, ntri, nq, nbend
         budget = 4 * ntri + 16
         nq = _queue_star(tv, tn, tc, vt, v, qa, qb, nq, budget)
     return OK, nv, ntri, nq, nbend
@@ -384,6 +424,29 @@ def conform_any(pts, nv, tv, tn, tc, vt, ntri, qa, qb, nq, center, alive, bend_v
     """:func:`conform` with the predicates for any finite coordinates."""
     return conform(pts, nv, tv, tn, tc, vt, ntri, qa, qb, nq, center, alive, bend_v, bend_s,
                    nbend, stack, stats, max_new, flush, snap, _orient_any, _incircle_any)
+
+
+@njit(cache=True)
+def encroached_left(pts, tv, tn, tc, ntri, alive, out):
+    """Write to ``out`` (rows ``(a, b)``) the interior subsegments still encroached by an
+    apex in the domain (those no rounded split point could split); returns their number.
+    Convex-hull subsegments are left out: with one triangle they are locally Delaunay."""
+    stats = np.zeros(len(STAT_NAMES), dtype=np.int64)
+    m = 0
+    for c in range(4 * ntri):
+        if (c & 3) == 3 or tc[c] < 0 or tn[c] < c:
+            continue
+        if tv[c] == GHOST or tv[tn[c]] == GHOST:
+            continue
+        t = c >> 2
+        if not (alive[t] or alive[tn[c] >> 2]):
+            continue
+        if _encroached(pts, tv, tn, c, alive, stats) >= 0:
+            k = c - 4 * t
+            out[m, 0] = tv[4 * t + nxt(k)]
+            out[m, 1] = tv[4 * t + prv(k)]
+            m += 1
+    return m
 
 
 def make_conforming(I, max_steiner=None, snap=SNAP, alive=None):
@@ -424,7 +487,7 @@ def make_conforming(I, max_steiner=None, snap=SNAP, alive=None):
     flush = 2.0 ** -180 if I.ordinary else 0.0
     nv0 = nv
     while True:
-        stack = np.empty(capv + 16, dtype=np.int32)
+        stack = np.empty(max(capv + 16, tv.shape[0]), dtype=np.int32)
         status, nv, ntri, nq, nbend = kernel(
             pts, nv, tv, tn, tc, vt, ntri, qa, qb, nq, center, alive, bend_v, bend_s,
             nbend, stack, stats, max_steiner - (nv - nv0), flush, snap)
@@ -435,8 +498,8 @@ def make_conforming(I, max_steiner=None, snap=SNAP, alive=None):
                                "points did not suffice (raise max_steiner, or check the "
                                "input for nearly coincident segments)")
         if status != NEED_ROOM:
-            raise RuntimeError(f"internal error: conforming split found no valid split "
-                               f"point (status {status}); please report this input")
+            raise RuntimeError(f"internal error: conforming Delaunay status {status}; "
+                               "please report this input")
         capv = int(capv * 1.5) + 16
         pts = _grow(pts, capv)
         vt = _grow(vt, capv)
@@ -451,6 +514,10 @@ def make_conforming(I, max_steiner=None, snap=SNAP, alive=None):
         size = 2 * bend_v.shape[0] + 64
         bend_v, bend_s = _grow(bend_v, size), _grow(bend_s, size)
     I.stats.update({name: int(v) for name, v in zip(STAT_NAMES, stats)})
+    out = np.empty((int(np.count_nonzero(tc[:4 * ntri] >= 0)) // 2 + 1, 2), dtype=np.int32)
+    left = encroached_left(pts, tv, tn, tc, ntri, alive, out)
+    I.unsplit = out[:left].copy()
+    I.stats["conforming_unsplit"] = int(left)
     I.labels = np.concatenate([I.labels[:nv0], np.arange(nv0, nv, dtype=np.int32)])
     I.bends = np.concatenate([I.bends, np.stack([bend_v[:nbend], bend_s[:nbend]], axis=1)])
     if getattr(I, "pieces", None) is not None:

@@ -12,8 +12,10 @@ to, so every side of the cavity finds its old outside neighbour without a search
 
 Degenerate cases, each decided exactly:
 
-* the segment passes through a vertex (exactly on it): it is split there and the rest
-  inserted as a new piece;
+* the segment passes through a vertex (exactly on it, or within ``snap`` times its length
+  of it, as happens on decimal grids where intended collinearity is lost to rounding): it
+  is split there and the rest inserted as a new piece (a vertex not exactly on it is
+  recorded as a bend);
 * it overlaps an edge that is already a segment piece (collinear overlapping segments): the
   earlier segment keeps the edge and the overlap is counted;
 * it crosses a constrained edge: a new vertex at the (rounded) intersection point is
@@ -55,6 +57,34 @@ def _same_direction(pts, a, b, v):
     if pts[b, 0] != pts[a, 0]:
         return (pts[v, 0] > pts[a, 0]) == (pts[b, 0] > pts[a, 0])
     return (pts[v, 1] > pts[a, 1]) == (pts[b, 1] > pts[a, 1])
+
+
+@njit(cache=True, inline="always")
+def _nearly_through(pts, a, b, w, snap):
+    """Whether vertex ``w`` lies within ``snap`` times the length of ``a-b`` of that segment
+    (its projection strictly between the ends). Why: points on a decimal grid are rarely
+    exactly collinear in doubles, so a segment meant to pass through a vertex misses it by
+    an ulp or so; routing it through the vertex (a recorded bend) avoids needle triangles
+    and, for conforming and refinement, vertices no representable split point can avoid.
+    The differences are scaled by a power of two near their size, so neither tiny nor huge
+    coordinates underflow or overflow and scaling the input scales the decision."""
+    if snap == 0.0:
+        return False
+    ax = pts[a, 0]
+    ay = pts[a, 1]
+    span = max(abs(pts[b, 0] - ax), abs(pts[b, 1] - ay), abs(pts[w, 0] - ax),
+               abs(pts[w, 1] - ay))
+    if not (span > 0.0 and span < math.inf):
+        return False
+    _m, e = math.frexp(span)
+    k2 = math.ldexp(1.0, -e)
+    ux = (pts[b, 0] - ax) * k2
+    uy = (pts[b, 1] - ay) * k2
+    vx = (pts[w, 0] - ax) * k2
+    vy = (pts[w, 1] - ay) * k2
+    length2 = ux * ux + uy * uy
+    dot = ux * vx + uy * vy
+    return abs(ux * vy - uy * vx) <= snap * length2 and 0.0 < dot < length2
 
 
 @njit(cache=True, inline="always")
@@ -198,8 +228,12 @@ def insert_segments(pts, nv, tv, tn, tc, vt, ntri, wa, wb, ws, nwork, bend_v, be
             if l != GHOST:
                 o_l, _x = orient(ax, ay, bx, by, pts[l, 0], pts[l, 1])
                 n_orient += 1
-            if r != GHOST and o_r == 0.0 and _same_direction(pts, a, b, r):
+            if r != GHOST and ((o_r == 0.0 and _same_direction(pts, a, b, r))
+                               or _nearly_through(pts, a, b, r, snap)):
                 online = 4 * t + prv(k)          # the edge a-r
+                break
+            if l != GHOST and _nearly_through(pts, a, b, l, snap):
+                online = 4 * t + nxt(k)          # the edge a-l
                 break
             if r != GHOST and l != GHOST and o_r < 0.0 and o_l > 0.0:
                 wedge = 4 * t + k
@@ -214,7 +248,7 @@ def insert_segments(pts, nv, tv, tn, tc, vt, ntri, wa, wb, ws, nwork, bend_v, be
             # why: the segment runs exactly through the neighbour r; split it there
             _mark(tn, tc, online, s, stats, pieces)
             stats[S_ON_SEGMENT] += 1
-            r = tv[4 * t + nxt(k)]
+            r = tv[4 * t + nxt(k)] if online == 4 * t + prv(k) else tv[4 * t + prv(k)]
             nbend = _bend_if_off(pts, sa, sb, s, r, bend_v, bend_s, nbend, orient)
             nwork = _push(wa, wb, ws, nwork, r, b, s)
             continue
@@ -259,8 +293,9 @@ def insert_segments(pts, nv, tv, tn, tc, vt, ntri, wa, wb, ws, nwork, bend_v, be
             else:
                 o_w, _x = orient(ax, ay, bx, by, pts[w, 0], pts[w, 1])
                 n_orient += 1
-                if o_w == 0.0:
-                    # why: the segment runs exactly through w: the cavity ends there
+                if o_w == 0.0 or _nearly_through(pts, a, b, w, snap):
+                    # why: the segment runs exactly (or within snap) through w: the
+                    # cavity ends there
                     end = w
             if end >= 0:
                 L[nl] = end

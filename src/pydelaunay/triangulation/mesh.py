@@ -1,6 +1,7 @@
 """Constrained Delaunay triangulation of planar straight-line graphs: :func:`triangulate`
 validates the input, runs ``constrain/`` and returns a :class:`Mesh`."""
 import warnings
+from fractions import Fraction
 
 import numpy as np
 
@@ -116,9 +117,17 @@ class Mesh(Triangulation):
         Whether segments were split until the mesh is Delaunay (``conforming=True``); the
         vertices added then are in ``steiner`` too, each with its one segment in
         ``intersections``.
+    unsplit_subsegments : (u, 2) int32
+        ``conforming=True`` only: subsegments still encroached because no double-precision
+        point near them keeps all four triangles of a split counter-clockwise (a few ulps
+        long, where rounded crossings and split points crowd together); the mesh is
+        Delaunay except across these edges, where it is constrained Delaunay. Reported
+        with a ``DomainWarning``; normally empty.
     """
 
     conforming = False
+    snap = SNAP
+    unsplit_subsegments = np.empty((0, 2), dtype=np.int32)
 
     def __init__(self, points, triangles, neighbors, hull, vertex_map, stats, **parts):
         super().__init__(points, triangles, neighbors, hull, vertex_map, 2, stats)
@@ -202,12 +211,28 @@ class Mesh(Triangulation):
                 raise CheckError(f"check failed: triangle {i}: region attributes differ "
                                  "across an unconstrained edge")
             if self.conforming:
-                t = mesh_constrained_delaunay(p, tri, nb, np.full_like(es, -1))
+                t = mesh_constrained_delaunay(p, tri, nb, self._unsplit_marks())
                 if t >= 0:
                     raise CheckError(f"check failed: triangle {t} has an edge whose far "
                                      "vertex is strictly inside its circumcircle: a "
                                      "conforming mesh must be Delaunay")
         return self
+
+    def _unsplit_marks(self):
+        """``edge_segment`` with only the unsplit subsegments left marked."""
+        es = self.edge_segment
+        out = np.full_like(es, -1)
+        if self.unsplit_subsegments.size:
+            tri = self.triangles
+            a = tri[:, [1, 2, 0]].astype(np.int64)
+            b = tri[:, [2, 0, 1]].astype(np.int64)
+            n = max(int(self.points.shape[0]), 1)
+            key = np.minimum(a, b) * n + np.maximum(a, b)
+            u = self.unsplit_subsegments.astype(np.int64)
+            ukey = np.minimum(u[:, 0], u[:, 1]) * n + np.maximum(u[:, 0], u[:, 1])
+            hit = np.isin(key, ukey) & (es >= 0)
+            out[hit] = es[hit]
+        return out
 
     def _check_segments(self):
         n = self.points.shape[0]
@@ -242,9 +267,9 @@ class Mesh(Triangulation):
         origin = self.segment_origin
         bends = {(int(v), int(s)) for v, s in self.bends}
         adj = {}
-        for u, w in seg.tolist():
-            adj.setdefault(u, []).append(w)
-            adj.setdefault(w, []).append(u)
+        for (u, w), o in zip(seg.tolist(), origin.tolist()):
+            adj.setdefault(u, []).append((w, o))
+            adj.setdefault(w, []).append((u, o))
         counts = np.bincount(origin, minlength=self.input_segments.shape[0])
         for s in np.nonzero(counts == self._pieces[:counts.size])[0]:
             if self._pieces[s] == 0 or s in set(self.duplicate_segments.tolist()):
@@ -253,21 +278,26 @@ class Mesh(Triangulation):
             axis = 0 if p[a, 0] != p[b, 0] else 1
             forward = 1.0 if p[b, axis] > p[a, axis] else -1.0
 
-            def on_and_ahead(v, w):
+            def on_and_ahead(v, w, o):
                 if w == b:
                     return True
                 if (w, int(s)) in bends:
                     return True
-                return orient2d(p[a, 0], p[a, 1], p[b, 0], p[b, 1], p[w, 0], p[w, 1]) == 0 \
-                    and forward * (p[w, axis] - p[v, axis]) > 0 \
+                ahead = forward * (p[w, axis] - p[v, axis]) > 0 \
                     and forward * (p[b, axis] - p[w, axis]) > 0
+                if (w, o) in bends and o != s:
+                    # a piece of a segment overlapping this one (within the snap), bent
+                    # later by a crossing of that segment: its vertex is near this line
+                    return ahead and _within_snap(p[a], p[b], p[w], self.snap)
+                return ahead and orient2d(p[a, 0], p[a, 1], p[b, 0], p[b, 1], p[w, 0],
+                                          p[w, 1]) == 0
 
             # depth-first: several routes may exist where overlapping segments bend
             todo, seen = [a], {a}
             while todo and b not in seen:
                 v = todo.pop()
-                for w in adj.get(v, []):
-                    if w not in seen and on_and_ahead(v, w):
+                for w, o in adj.get(v, []):
+                    if w not in seen and on_and_ahead(v, w, o):
                         seen.add(w)
                         todo.append(w)
             if b not in seen:
@@ -342,7 +372,10 @@ def triangulate(vertices, segments=None, holes=None, regions=None, *, convex_hul
         flips inside and outside only when odd (default: every segment flips).
     snap : float
         Crossings within ``snap`` times the longer segment's length of an endpoint are
-        routed through that endpoint.
+        routed through that endpoint, and a segment passing within ``snap`` times its
+        length of a vertex is routed through the vertex (decimal inputs such as multiples
+        of 0.1 lose exact collinearity to rounding); each such vertex is a recorded bend.
+        0 turns both off.
 
     Returns
     -------
@@ -414,7 +447,25 @@ def triangulate(vertices, segments=None, holes=None, regions=None, *, convex_hul
     mesh = _assemble(internal, pts, seg, keep_rows, repeated, hole_pts, region_rows,
                      convex_hull, fill, toggles, vmark, smark, vattr)
     mesh.conforming = bool(conforming)
+    mesh.snap = float(snap)
+    if conforming and internal.unsplit.size:
+        u = mesh.vertex_map[internal.labels[internal.unsplit]]
+        mesh.unsplit_subsegments = u.astype(np.int32)
+        a, b = mesh.points[u[0, 0]], mesh.points[u[0, 1]]
+        warnings.warn(f"conforming Delaunay: {len(u)} subsegment(s) too short to split in "
+                      f"double precision stay encroached, the first from {tuple(a)} to "
+                      f"{tuple(b)}; the mesh is only constrained Delaunay across them "
+                      "(mesh.unsplit_subsegments)", DomainWarning, stacklevel=2)
     return mesh
+
+
+def _within_snap(a, b, w, snap):
+    """Whether ``w`` lies within twice ``snap`` times the length of ``a-b`` of the line
+    ``a-b``, in exact rational arithmetic."""
+    ax, ay, bx, by, wx, wy = (Fraction(float(v)) for v in (*a, *b, *w))
+    cross = (bx - ax) * (wy - ay) - (by - ay) * (wx - ax)
+    length2 = (bx - ax) ** 2 + (by - ay) ** 2
+    return abs(cross) <= 2 * Fraction(snap) * length2
 
 
 def _classify(I, hole_pts, region_rows, convex_hull, fill, toggles):

@@ -1,0 +1,463 @@
+"""The derived structures of a Delaunay triangulation as methods: the Voronoi diagram (clipped
+to a box or a polygon), proximity graphs, point location and nearest-vertex queries.
+
+The kernels live in ``pydelaunay.derive``; this module validates input, picks the kernel for
+the triangulation's dimension and wraps the flat results.  Nothing is cached on the object
+(the triangulation may be edited in place), so each call recomputes what it needs in linear
+time.
+"""
+from collections.abc import Sequence
+
+import numpy as np
+
+from ..derive import clip as _clip
+from ..derive import graphs as _graphs
+from ..derive import locate as _locate
+from ..derive import voronoi as _voronoi
+from ..derive.fans import adjacency, fan_starts, sort_edges, unique_edges
+
+__all__ = ["Voronoi", "CellList"]
+
+
+class CellList(Sequence):
+    """The clipped cells of a box clip: ``cells[i]`` is the (k, 2) float64 counter-clockwise
+    corner array of input row i (a read-only view into one flat array, so a million cells
+    cost no Python objects until asked for).
+
+    Attributes
+    ----------
+    offsets : (n + 1,) int64
+        Row i's corners are ``xy[offsets[i]:offsets[i + 1]]``.
+    xy : (N, 2) float64
+        All corners, cell after cell.
+    """
+
+    def __init__(self, offsets, xy):
+        self.offsets = offsets
+        self.xy = xy
+        self.xy.flags.writeable = False
+
+    def __len__(self):
+        return self.offsets.shape[0] - 1
+
+    def __getitem__(self, i):
+        if isinstance(i, slice):
+            return [self[j] for j in range(*i.indices(len(self)))]
+        i = int(i)
+        if i < 0:
+            i += len(self)
+        if not 0 <= i < len(self):
+            raise IndexError(f"cell index {i} out of range for {len(self)} cells")
+        return self.xy[self.offsets[i]:self.offsets[i + 1]]
+
+    def areas(self):
+        """(n,) float64: the area of every cell (shoelace formula)."""
+        n = len(self)
+        sizes = np.diff(self.offsets)
+        cell = np.repeat(np.arange(n), sizes)
+        nxt = np.arange(1, self.xy.shape[0] + 1)
+        nonempty = np.nonzero(sizes)[0]
+        nxt[self.offsets[nonempty + 1] - 1] = self.offsets[nonempty]
+        x, y = self.xy[:, 0], self.xy[:, 1]
+        cross = x * y[nxt] - x[nxt] * y
+        return 0.5 * np.bincount(cell, weights=cross, minlength=n)
+
+
+class Voronoi:
+    """The Voronoi diagram, dual of a Delaunay triangulation, with scipy.spatial's names.
+
+    Attributes
+    ----------
+    points : (n, 2) float64
+        The sites (the triangulation's input rows).
+    vertices : (v, 2) float64
+        Voronoi vertices: one per face of the Delaunay subdivision, i.e. triangles whose
+        corners are exactly cocircular are merged into one vertex (of degree >= 4). Its
+        position is the circumcentre of the group's smallest triangle.
+    triangle_vertex : (m,) int32
+        The Voronoi vertex of each Delaunay triangle.
+    ridge_points : (r, 2) int32
+        The two sites (i < j) on either side of each ridge (each Delaunay edge that separates
+        two Voronoi vertices, or lies on the hull).
+    ridge_vertices : (r, 2) int32
+        The ridge's Voronoi vertices; a ray (hull edge) is ``[-1, v]``, a whole line (collinear
+        input) ``[-1, -1]``.
+    ridge_directions : (r, 2) float64
+        For a ray the unit direction towards infinity (the outward normal of its hull edge),
+        for a line one of its two directions; zeros for a finite ridge.
+    point_region : (n,) int32
+        The region of each site: ``point_region[i] == vertex_map[i]``, so a merged duplicate
+        shares its representative's region (its own entry of ``regions`` is empty).
+    regions : list of lists of int
+        For each region the Voronoi vertices counter-clockwise around its site, starting
+        with -1 for an unbounded region (built on first access).
+    cells : CellList or list or None
+        With ``clip``: for each input row its clipped cell, a counter-clockwise (k, 2) array
+        (empty when the cell misses the clip region, and for a merged duplicate: the
+        representative row holds the cell, so the areas add up to the clip area), or where a
+        polygon clip splits a cell or puts a hole in it, a list of rings (outer rings
+        counter-clockwise, holes clockwise).
+    clip : tuple or shapely geometry or None
+        The clip region as used.
+    """
+
+    furthest_site = False
+
+    def __init__(self, points, vertices, triangle_vertex, ridge_points, ridge_vertices,
+                 ridge_directions, point_region, region_offsets, region_flat):
+        self.points = points
+        self.vertices = vertices
+        self.triangle_vertex = triangle_vertex
+        self.ridge_points = ridge_points
+        self.ridge_vertices = ridge_vertices
+        self.ridge_directions = ridge_directions
+        self.point_region = point_region
+        self.region_offsets = region_offsets
+        self.region_flat = region_flat
+        self.cells = None
+        self.clip = None
+        self._regions = None
+
+    @property
+    def regions(self):
+        if self._regions is None:
+            flat = self.region_flat.tolist()
+            off = self.region_offsets.tolist()
+            self._regions = [flat[off[i]:off[i + 1]] for i in range(len(off) - 1)]
+        return self._regions
+
+    def cell_areas(self):
+        """(n,) float64: the area of each clipped cell (signed areas of all its rings)."""
+        if self.cells is None:
+            raise ValueError("no cells: call voronoi(clip=...) to clip the diagram")
+        if isinstance(self.cells, CellList):
+            return self.cells.areas()
+        return np.array([_ring_area(c) if isinstance(c, np.ndarray)
+                         else sum(_ring_area(r) for r in c) for c in self.cells])
+
+    def __repr__(self):
+        return (f"<Voronoi: {self.points.shape[0]} sites, {self.vertices.shape[0]} vertices, "
+                f"{self.ridge_points.shape[0]} ridges>")
+
+
+def _ring_area(ring):
+    if ring.shape[0] < 3:
+        return 0.0
+    x, y = ring[:, 0], ring[:, 1]
+    return 0.5 * float(np.dot(x, np.roll(y, -1)) - np.dot(np.roll(x, -1), y))
+
+
+def _as_box(clip):
+    try:
+        box = np.array(clip, dtype=np.float64).reshape(4)
+    except (TypeError, ValueError):
+        return None
+    if not np.isfinite(box).all():
+        raise ValueError(f"clip box {tuple(clip)} must be finite")
+    if not (box[0] < box[2] and box[1] < box[3]):
+        raise ValueError(f"clip box (xmin, ymin, xmax, ymax) = {tuple(box.tolist())} needs "
+                         "xmin < xmax and ymin < ymax")
+    return box
+
+
+def _as_queries(xy):
+    arr = np.asarray(xy, dtype=np.float64)
+    if arr.ndim == 0 or arr.shape[-1] != 2:
+        raise ValueError(f"query points must have shape (..., 2), got {arr.shape}")
+    flat = np.ascontiguousarray(arr.reshape(-1, 2))
+    bad = ~np.isfinite(flat).all(axis=1)
+    if bad.any():
+        row = int(np.nonzero(bad)[0][0])
+        raise ValueError(f"query point {row} = {tuple(flat[row].tolist())} is not finite")
+    return flat, arr.shape[:-1]
+
+
+class _Derived:
+    """Mixin of :class:`Triangulation`: Voronoi diagram, proximity graphs, queries."""
+
+    # -- shared views -----------------------------------------------------------------------
+    def _require_delaunay(self, what):
+        if getattr(self, "segments", None) is not None:
+            raise TypeError(f"{what} needs an unconstrained Delaunay triangulation; for a "
+                            "constrained Mesh use pydelaunay.delaunay(mesh.points) (and "
+                            "voronoi(clip=mesh) to clip to its domain)")
+
+    def _graph_edges(self):
+        """Every Delaunay edge once (i < j) and, in dimension 2, the (triangle, corner) it
+        was taken from."""
+        if self.dimension == 2:
+            return unique_edges(self.triangles, self.neighbors)
+        edges = np.ascontiguousarray(self.edges, dtype=np.int32).reshape(-1, 2)
+        return np.sort(edges, axis=1).astype(np.int32), None
+
+    def _graph_result(self, edges, sparse):
+        edges = sort_edges(edges)
+        if not sparse:
+            return edges
+        try:
+            from scipy.sparse import csr_matrix
+        except ImportError:
+            raise ImportError("sparse=True needs scipy (pip install scipy)") from None
+        n = self.points.shape[0]
+        d = self.points[edges[:, 1]] - self.points[edges[:, 0]]
+        w = np.hypot(d[:, 0], d[:, 1])
+        rows = np.concatenate([edges[:, 0], edges[:, 1]])
+        cols = np.concatenate([edges[:, 1], edges[:, 0]])
+        return csr_matrix((np.concatenate([w, w]), (rows, cols)), shape=(n, n))
+
+    def _adjacency(self):
+        edges, _ = self._graph_edges()
+        return adjacency(edges, self.points.shape[0])
+
+    # -- Voronoi ----------------------------------------------------------------------------
+    def voronoi(self, clip=None):
+        """The Voronoi diagram, dual of this Delaunay triangulation.
+
+        Parameters
+        ----------
+        clip : None, (xmin, ymin, xmax, ymax), shapely (Multi)Polygon, list of rings or Mesh
+            Clip the cells: to an axis-parallel box (numba, linear time), or to a polygon
+            with holes (a shapely geometry; a list of (k, 2) rings, the first the outer
+            boundary and the others holes; or a ``Mesh``, meaning the union of its
+            triangles), which needs shapely.
+
+        Returns
+        -------
+        Voronoi
+            With ``cells`` when ``clip`` is given.  Cocircular Delaunay triangles (exact
+            incircle == 0 across their edge) share one Voronoi vertex, so the diagram is the
+            true dual of the Delaunay subdivision.  A merged duplicate point shares its
+            representative's region and gets an empty cell.
+        """
+        self._require_delaunay("voronoi()")
+        n = self.points.shape[0]
+        box = geometry = None
+        if clip is not None:
+            box = _as_box(clip) if not hasattr(clip, "triangles") else None
+            if box is None:
+                from ..derive.clip_polygon import as_geometry
+                geometry = as_geometry(clip)
+                box = np.array(geometry.bounds, dtype=np.float64)
+        if self.dimension == 2:
+            vor, cells = self._voronoi_2d(box)
+        else:
+            vor = self._voronoi_low()
+            if box is not None:
+                chain = np.nonzero(self.vertex_map == np.arange(n))[0].astype(np.int32)
+                if self.dimension == 1:
+                    chain = np.concatenate([self.edges[:, 0],
+                                            self.edges[-1:, 1]]).astype(np.int32)
+                cells = _clip.chain_cells(self.points, chain, n, box)
+        if box is None:
+            return vor
+        if geometry is None:
+            vor.cells = CellList(*cells)
+            vor.clip = tuple(box.tolist())
+        else:
+            from ..derive.clip_polygon import clip_cells
+            vor.cells = clip_cells(*cells, geometry)
+            vor.clip = geometry
+        return vor
+
+    def _voronoi_2d(self, box):
+        p, tri, nbr = self.points, self.triangles, self.neighbors
+        group, first = _voronoi.cocircular_groups(p, tri, nbr)
+        centers = _voronoi.circumcenters(p, tri, first)
+        rp, rv, rd = _voronoi.ridges(p, tri, nbr, group)
+        start, corner = fan_starts(tri, nbr, p.shape[0])
+        far = 0.0
+        capacity = 0
+        on_hull = np.nonzero((nbr < 0).any(axis=1))[0]
+        if box is not None:
+            middle = 0.5 * (box[:2] + box[2:])
+            half_diagonal = 0.5 * float(np.hypot(box[2] - box[0], box[3] - box[1]))
+            reach = float(np.hypot(*(centers[group[on_hull]] - middle).T).max())
+            # far enough that every chord between far points passes outside the box
+            far = 4.0 * (reach + half_diagonal)
+            capacity = 3 * tri.shape[0] + 16 * on_hull.size + 1024
+        args = (p, tri, nbr, group, centers, start, corner,
+                np.zeros(4) if box is None else box, far, box is not None)
+        needed, offsets, flat, cell_offsets, xy = _clip.fan_pass(*args, capacity)
+        if needed > capacity:
+            needed, offsets, flat, cell_offsets, xy = _clip.fan_pass(*args, needed)
+        vor = Voronoi(p, centers, group, rp, rv, rd, self.vertex_map.copy(), offsets, flat)
+        return vor, (cell_offsets, xy)
+
+    def _voronoi_low(self):
+        n = self.points.shape[0]
+        reps = self.vertex_map == np.arange(n)
+        rp = sort_edges(self.edges) if self.dimension == 1 else np.empty((0, 2), np.int32)
+        rd = np.zeros((rp.shape[0], 2))
+        if rp.shape[0]:
+            a, b = self.points[self.hull[0]], self.points[self.hull[1]]
+            d = np.array([b[1] - a[1], a[0] - b[0]])
+            rd[:] = d / np.hypot(d[0], d[1])
+        offsets = np.concatenate([[0], np.cumsum(reps)]).astype(np.int64)
+        flat = np.full(int(reps.sum()), -1, dtype=np.int32)
+        return Voronoi(self.points, np.empty((0, 2)), np.empty(0, np.int32), rp,
+                       np.full((rp.shape[0], 2), -1, np.int32), rd, self.vertex_map.copy(),
+                       offsets, flat)
+
+    # -- proximity graphs -------------------------------------------------------------------
+    def emst(self, sparse=False):
+        """Euclidean minimum spanning tree of the distinct points (Kruskal on the Delaunay
+        edges, which contain it).
+
+        Returns an (n_distinct - 1, 2) int32 array of edges (i < j, rows sorted), or with
+        ``sparse=True`` a symmetric scipy.sparse CSR matrix of the edge lengths.  Merged
+        duplicates are not in any graph (their representative is).
+        """
+        self._require_delaunay("emst()")
+        edges, _ = self._graph_edges()
+        if edges.shape[0] == 0:
+            return self._graph_result(edges, sparse)
+        w = _graphs.squared_lengths(self.points, edges)
+        order = np.argsort(w, kind="stable")
+        keep = _graphs.kruskal(edges, order, self.points.shape[0])
+        return self._graph_result(edges[keep], sparse)
+
+    def gabriel(self, sparse=False):
+        """Gabriel graph: the edges ij whose closed diametral circle holds no other point
+        (decided exactly).  Same return convention as :meth:`emst`."""
+        self._require_delaunay("gabriel()")
+        edges, side = self._graph_edges()
+        if side is not None:
+            edges = edges[_graphs.gabriel_mask(self.points, self.triangles, self.neighbors,
+                                               side)]
+        return self._graph_result(edges, sparse)
+
+    def relative_neighborhood(self, sparse=False):
+        """Relative neighbourhood graph: the edges ij with no point k closer to both i and j
+        than they are to each other (an empty open lune; decided exactly).  Same return
+        convention as :meth:`emst`."""
+        self._require_delaunay("relative_neighborhood()")
+        edges, side = self._graph_edges()
+        if side is not None:
+            cand = _graphs.gabriel_mask(self.points, self.triangles, self.neighbors, side)
+            offsets, targets = adjacency(edges, self.points.shape[0])
+            edges = edges[_graphs.rng_mask(self.points, edges, cand, offsets, targets)]
+        return self._graph_result(edges, sparse)
+
+    def urquhart(self, sparse=False):
+        """Urquhart graph: the Delaunay edges that are not strictly the longest edge of an
+        adjacent triangle (a triangle with a tie for its longest edge loses none, so the
+        relative neighbourhood graph is always a subgraph).  Same return convention as
+        :meth:`emst`."""
+        self._require_delaunay("urquhart()")
+        edges, side = self._graph_edges()
+        if side is not None:
+            edges = edges[_graphs.urquhart_mask(self.points, self.triangles, self.neighbors,
+                                                side)]
+        return self._graph_result(edges, sparse)
+
+    def nearest_neighbor_graph(self, sparse=False):
+        """Nearest-neighbour graph: each distinct point joined to its nearest other point
+        (exact; ties to the smallest row), as undirected edges.  Same return convention as
+        :meth:`emst`."""
+        self._require_delaunay("nearest_neighbor_graph()")
+        offsets, targets = self._adjacency()
+        nn = _graphs.nearest_neighbors(self.points, offsets, targets)
+        v = np.nonzero(nn >= 0)[0]
+        edges = np.unique(np.sort(np.stack([v, nn[v]], axis=1), axis=1), axis=0)
+        return self._graph_result(edges, sparse)
+
+    def k_nearest(self, k):
+        """(n, k) int32: for each input row its k nearest other distinct points, nearest
+        first (exact distances; ties: smaller row first), -1 padded when there are fewer
+        than k, and -1 rows for merged duplicates.  Best-first search over the Delaunay
+        graph."""
+        self._require_delaunay("k_nearest()")
+        if int(k) != k or k < 1:
+            raise ValueError(f"k must be a positive integer, got {k!r}")
+        offsets, targets = self._adjacency()
+        n = self.points.shape[0]
+        return _graphs.k_nearest(self.points, offsets, targets,
+                                 self.vertex_map == np.arange(n), int(k))
+
+    def knn(self, k, sparse=False):
+        """k-nearest-neighbour graph: each distinct point joined to its k nearest others (see
+        :meth:`k_nearest`), as undirected edges.  Same return convention as :meth:`emst`."""
+        table = self.k_nearest(k)
+        v = np.repeat(np.arange(table.shape[0]), table.shape[1])
+        u = table.ravel()
+        ok = u >= 0
+        edges = np.unique(np.sort(np.stack([v[ok], u[ok]], axis=1), axis=1), axis=0)
+        return self._graph_result(edges, sparse)
+
+    def stretch_factor(self, sources=None, samples=100, seed=0, return_pair=False):
+        """Stretch (spanning ratio) of the Delaunay graph: the largest graph distance over
+        Euclidean distance, d_G(s, t) / |st| (Dijkstra with Euclidean edge lengths).
+
+        Parameters
+        ----------
+        sources : array_like of int, optional
+            The rows s to measure from (against every other distinct point t).  By default
+            all distinct points when there are at most ``samples`` of them, else ``samples``
+            of them drawn at random with ``seed``: then the result is a lower bound of the
+            true maximum over all pairs.
+        return_pair : bool
+            Also return the pair (s, t) reaching the maximum.
+
+        Returns
+        -------
+        float, or (float, (int, int))
+            1.0 (and pair (-1, -1)) when there is no pair.  The Delaunay graph's stretch is
+            below 1.998 (Xia 2013).
+        """
+        self._require_delaunay("stretch_factor()")
+        n = self.points.shape[0]
+        reps = np.nonzero(self.vertex_map == np.arange(n))[0]
+        if sources is None:
+            if reps.size > samples:
+                rng = np.random.default_rng(seed)
+                sources = np.sort(rng.choice(reps, size=samples, replace=False))
+            else:
+                sources = reps
+        sources = np.asarray(sources, dtype=np.int64).ravel()
+        if sources.size and (sources.min() < 0 or sources.max() >= n):
+            raise ValueError(f"sources must be rows in [0, {n}), got {sources.min()}.."
+                             f"{sources.max()}")
+        sources = self.vertex_map[sources].astype(np.int32)
+        offsets, targets = self._adjacency()
+        ratio, s, t = _graphs.stretch(self.points, offsets, targets, sources)
+        return (float(ratio), (int(s), int(t))) if return_pair else float(ratio)
+
+    # -- queries ----------------------------------------------------------------------------
+    def find_triangle(self, xy):
+        """The triangle containing each query point, decided exactly (orient2d).
+
+        Parameters
+        ----------
+        xy : array_like, shape (..., 2)
+
+        Returns
+        -------
+        int32 array of shape (...)
+            -1 outside the convex hull (and always for ``dimension < 2``).  A point on an
+            edge or a vertex is in several closed triangles: the smallest triangle index
+            among them is returned, whatever the walk's path.
+        """
+        self._require_delaunay("find_triangle()")
+        q, shape = _as_queries(xy)
+        if self.dimension < 2:
+            return np.full(shape, -1, dtype=np.int32)
+        start, corner = fan_starts(self.triangles, self.neighbors, self.points.shape[0])
+        order = _locate.hilbert_order(q)
+        out = _locate.find_triangles(self.points, self.triangles, self.neighbors, start,
+                                     corner, q, order)
+        return out.reshape(shape)
+
+    def nearest_vertex(self, xy):
+        """The nearest distinct input point of each query point (exact distances; on a tie
+        the smallest row), by a walk to the query and greedy descent on the Delaunay graph.
+
+        Returns an int32 array of shape ``xy.shape[:-1]`` of input rows (representatives:
+        never a merged duplicate).
+        """
+        self._require_delaunay("nearest_vertex()")
+        q, shape = _as_queries(xy)
+        offsets, targets = self._adjacency()
+        order = _locate.hilbert_order(q)
+        out = _locate.nearest_vertices(self.points, self.triangles, self.neighbors, offsets,
+                                       targets, q, order, int(self.vertex_map[0]))
+        return out.reshape(shape)

@@ -180,6 +180,9 @@ def fill_kept_parts(tv, tn, tc, ntri, comp, newid, labels, attr_comp, area_comp,
     area bound (``attr_comp[comp[t]]``, ``area_comp[comp[t]]``), and the kept subsegments
     numbered in groups by segment (``seg_out`` has room for all). Returns their number."""
     start = np.zeros(nseg + 1, dtype=np.int64)
+    # the corners of the kept subsegments, one per edge (seg_out has a row for each)
+    marked = np.empty(seg_out.shape[0], dtype=np.int64)
+    nmarked = 0
     for t in range(ntri):
         i = newid[t]
         if i < 0:
@@ -195,29 +198,27 @@ def fill_kept_parts(tv, tn, tc, ntri, comp, newid, labels, attr_comp, area_comp,
             s = tc[c]
             if s >= 0 and (u < 0 or i < u):
                 start[s + 1] += 1
+                marked[nmarked] = c
+                nmarked += 1
     for s in range(nseg):
         start[s + 1] += start[s]
-    for t in range(ntri):
+    # in slot order, so the subsegments of each segment keep the order of the slots
+    for q in range(nmarked):
+        c = marked[q]
+        t = c >> 2
+        k = c - 4 * t
         i = newid[t]
-        if i < 0:
-            continue
-        for k in range(3):
-            c = 4 * t + k
-            s = tc[c]
-            if s < 0:
-                continue
-            e = tn[c]
-            u = newid[e >> 2]
-            if u >= 0 and u < i:
-                continue
-            q = start[s]
-            start[s] += 1
-            seg_out[q, 0] = labels[tv[4 * t + nxt(k)]]
-            seg_out[q, 1] = labels[tv[4 * t + prv(k)]]
-            origin_out[q] = s
-            edge_segment[i, k] = q
-            if u >= 0:
-                edge_segment[u, e & 3] = q
+        s = tc[c]
+        e = tn[c]
+        u = newid[e >> 2]
+        r = start[s]
+        start[s] += 1
+        seg_out[r, 0] = labels[tv[4 * t + nxt(k)]]
+        seg_out[r, 1] = labels[tv[4 * t + prv(k)]]
+        origin_out[r] = s
+        edge_segment[i, k] = r
+        if u >= 0:
+            edge_segment[u, e & 3] = r
     return start[nseg - 1] if nseg > 0 else 0
 
 

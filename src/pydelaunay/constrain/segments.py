@@ -121,7 +121,12 @@ def _bend_if_off(pts, sa, sb, s, v, bend_v, bend_s, nbend, orient):
 def _find_edge(tv, tn, vt, a, b, limit):
     """The corner opposite the edge a -> b (b following a counter-clockwise in a triangle),
     found around ``a`` by vertex ids alone, or -1 when there is no such edge."""
-    c0 = vt[a]
+    return _edge_around(tv, tn, vt[a], b, limit)
+
+
+@njit(cache=True, inline="always")
+def _edge_around(tv, tn, c0, b, limit):
+    """:func:`_find_edge` starting at corner ``c0`` of ``a``."""
     t = c0 >> 2
     k = c0 - 4 * t
     for _r in range(limit):
@@ -184,6 +189,7 @@ def insert_segments(pts, nv, tv, tn, tc, vt, ntri, wa, wb, ws, nwork, bend_v, be
     n_orient = 0
     n_incircle = 0
     status = OK
+    hint = -1
     # the budget stands for the pieces the segments may be cut into; each crossing vertex
     # this call can still add brings a few more
     for token in range(budget + 16 * (capv - nv)):
@@ -200,12 +206,17 @@ def insert_segments(pts, nv, tv, tn, tc, vt, ntri, wa, wb, ws, nwork, bend_v, be
         if a == b:
             continue
         stats[S_PIECES] += 1
-        # 1. is a-b an edge already? (vertex ids only, no predicate)
-        c0 = vt[a]
-        found = _find_edge(tv, tn, vt, a, b, capt)
+        # 1. is a-b an edge already? (vertex ids only, no predicate). Consecutive pieces of
+        # a polyline share a vertex: start at the triangle the last edge was found in,
+        # which is in cache, rather than at vt[a]
+        c0 = hint if hint >= 0 and tv[hint] == a else vt[a]
+        hint = -1
+        found = _edge_around(tv, tn, c0, b, capt)
         if found >= 0:
             _mark(tn, tc, found, s, stats, pieces)
             stats[S_EXISTING] += 1
+            t = found >> 2
+            hint = 4 * t + prv(found - 4 * t)       # the corner of b there
             continue
         # 2. around a: a vertex on the ray a -> b, or the triangle the segment enters
         ax = pts[a, 0]
@@ -365,6 +376,8 @@ def insert_segments(pts, nv, tv, tn, tc, vt, ntri, wa, wb, ws, nwork, bend_v, be
         tc[top_l] = s
         tc[top_r] = s
         pieces[s] += 1
+        t = top_l >> 2
+        hint = 4 * t + prv(top_l - 4 * t)           # b's corner, if the triangle is (a, b, x)
         if nslit > 0:
             # why: a slit edge stayed only because the recursion cannot remove it; the
             # constrained Delaunay triangulation may not contain it

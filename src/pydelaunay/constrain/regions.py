@@ -105,28 +105,32 @@ def locate_seeds_any(pts, tv, tn, ntri, seeds, start, out_t, out_zeros, rng):
 @njit(cache=True)
 def hull_loop(tv, tn, ntri, labels, nv):
     """The convex hull (all ghost triangles) as a counter-clockwise loop of labels starting
-    at its smallest label; ``nv`` bounds the vertex ids."""
-    hull_next = np.full(nv, -1, dtype=np.int32)
-    first = -1
+    at its smallest label; ``nv`` bounds the vertex ids. Walks the ring of ghost triangles
+    (each is linked to the next across its edge to the ghost vertex), so it costs the hull's
+    length, not the mesh's."""
+    g = first_ghost(tv, ntri)
+    if g < 0:
+        return np.empty(0, dtype=np.int32)
+    ring = np.empty(nv + 1, dtype=np.int32)
     nh = 0
-    for t in range(ntri):
-        for k in range(3):
-            if tv[4 * t + k] == GHOST:
-                x = tv[4 * t + nxt(k)]
-                y = tv[4 * t + prv(k)]
-                hull_next[y] = x
-                nh += 1
-                if first < 0 or labels[y] < labels[first]:
-                    first = y
+    t = g
+    best = 0
+    for _ in range(ntri):
+        k = 0
+        while tv[4 * t + k] != GHOST:
+            k += 1
+        x = tv[4 * t + nxt(k)]              # the hull edge y -> x, counter-clockwise
+        ring[nh] = labels[x]
+        if ring[nh] < ring[best]:
+            best = nh
+        nh += 1
+        t = tn[4 * t + prv(k)] >> 2         # across (ghost, x): the ghost triangle after x
+        if t == g or nh > nv:
+            break
     hull = np.empty(nh, dtype=np.int32)
-    v = first
     for h in range(nh):
-        hull[h] = labels[v]
-        v = hull_next[v]
+        hull[h] = ring[(best + h) % nh]
     return hull
-
-
-
 
 
 @njit(cache=True)
@@ -159,16 +163,19 @@ def flood(tv, tn, tc, ntri, seed, state, value, queue):
 @njit(cache=True)
 def number_kept(tv, ntri, state, newid):
     """``newid[t]``: the public number of each real slot whose state is not 1 (removed),
-    else -1. Returns the count."""
+    else -1. Returns the count and the number of ghost slots."""
     m = 0
+    ghosts = 0
     for t in range(ntri):
-        if state[t] != 1 and tv[4 * t] != GHOST and tv[4 * t + 1] != GHOST \
-                and tv[4 * t + 2] != GHOST:
+        if tv[4 * t] == GHOST or tv[4 * t + 1] == GHOST or tv[4 * t + 2] == GHOST:
+            newid[t] = -1
+            ghosts += 1
+        elif state[t] != 1:
             newid[t] = m
             m += 1
         else:
             newid[t] = -1
-    return m
+    return m, ghosts
 
 
 @njit(cache=True)
@@ -229,15 +236,6 @@ def first_ghost(tv, ntri):
         if tv[4 * t] == GHOST or tv[4 * t + 1] == GHOST or tv[4 * t + 2] == GHOST:
             return t
     return -1
-
-
-@njit(cache=True)
-def count_ghosts(tv, ntri):
-    g = 0
-    for t in range(ntri):
-        if tv[4 * t] == GHOST or tv[4 * t + 1] == GHOST or tv[4 * t + 2] == GHOST:
-            g += 1
-    return g
 
 
 @njit(cache=True)

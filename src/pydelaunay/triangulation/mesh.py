@@ -586,7 +586,7 @@ def _assemble(I, pts, seg, keep_rows, repeated, hole_pts, region_rows, convex_hu
     state, attr_c, area_c, effective, escaped = _classify(I, hole_pts, region_rows,
                                                           convex_hull, fill, toggles)
     newid = np.empty(I.ntri, dtype=np.int32)
-    m = reg.number_kept(I.tv, I.ntri, state, newid)
+    m, ghosts = reg.number_kept(I.tv, I.ntri, state, newid)
     if m == 0:
         if escaped:
             why = (f"the boundary of hole {escaped[0]} is open, so its flood reached the "
@@ -610,12 +610,12 @@ def _assemble(I, pts, seg, keep_rows, repeated, hole_pts, region_rows, convex_hu
     k = reg.fill_kept_parts(I.tv, I.tn, I.tc, I.ntri, state, newid, I.labels, attr_c, area_c,
                             keep_rows.size, triangles, neighbors, edge_segment, attr, area,
                             segments, local)
-    segments = segments[:k].copy()
-    sub_origin = local[:k].copy()
+    segments = segments if k == room else segments[:k].copy()
+    sub_origin = local if k == room else local[:k].copy()
     N = I.nv
     points = np.concatenate([pts, I.pts[n:N]])
-    dup_rows = np.concatenate([I.dup_rows, np.full(N - n, -1, dtype=np.int64)])
-    if np.any(dup_rows >= 0):
+    if np.any(I.dup_rows >= 0):
+        dup_rows = np.concatenate([I.dup_rows, np.full(N - n, -1, dtype=np.int64)])
         vertex_map, smallest = _merge_duplicates(N, dup_rows)
         triangles = smallest[triangles]
         segments = smallest[segments]
@@ -643,7 +643,7 @@ def _assemble(I, pts, seg, keep_rows, repeated, hole_pts, region_rows, convex_hu
         vertex_attributes = np.concatenate([vattr, extra])
     pieces = I.pieces
     stats = dict(I.stats)
-    stats["triangles_removed"] = int(I.ntri - m - reg.count_ghosts(I.tv, I.ntri))
+    stats["triangles_removed"] = int(I.ntri - m - ghosts)
     return Mesh(points, triangles, neighbors, hull, vertex_map, stats,
                 segments=segments, segment_markers=smark[sub_origin],
                 segment_origin=sub_origin, edge_segment=edge_segment,

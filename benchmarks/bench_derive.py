@@ -61,8 +61,8 @@ def main(argv=None):
     p.add_argument("--n", type=float, default=1e6, help="number of points (default 1e6)")
     p.add_argument("--repeat", type=int, default=3)
     p.add_argument("--seed", type=int, default=0)
-    p.add_argument("--scipy-queries", type=float, default=2e4,
-                   help="queries given to scipy's find_simplex (scaled to n; default 2e4)")
+    p.add_argument("--scipy-queries", type=float, default=500,
+                   help="queries given to scipy's find_simplex (scaled to n; default 500)")
     p.add_argument("--no-scipy", action="store_true", help="ours only")
     p.add_argument("--quick", action="store_true", help="n = 2e4, 2 repeats")
     args = p.parse_args(argv)

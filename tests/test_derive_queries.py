@@ -72,3 +72,16 @@ def test_shapes_low_dimension_and_errors():
     assert line.nearest_vertex([[0.9, 1.2], [2.1, 1.9], [-5, 0]]).tolist() == [1, 1, 0]
     dot = pydelaunay.delaunay([[2.0, 2.0], [2.0, 2.0]])
     assert dot.nearest_vertex([[0.0, 0.0]]).tolist() == [0]
+
+
+def test_tiny_coordinates_take_the_complete_exact_path():
+    # scaling by a power of two changes no predicate: same answers on a grid scaled to 2^-600
+    # (outside the range of the fast exact variants), ties on edges, vertices and cocircles
+    pts = np.array([(x, y) for x in range(4) for y in range(4)], dtype=float)
+    q = np.array([[0.5, 0.0], [1.0, 1.0], [1.5, 1.5], [2.25, 0.75], [-1.0, 0.5]])
+    tri = pydelaunay.delaunay(pts)
+    small = pydelaunay.delaunay(np.ldexp(pts, -600))
+    assert np.array_equal(small.triangles, tri.triangles)
+    assert np.array_equal(small.find_triangle(np.ldexp(q, -600)), tri.find_triangle(q))
+    assert np.array_equal(small.nearest_vertex(np.ldexp(q, -600)), tri.nearest_vertex(q))
+    assert small.voronoi().vertices.shape == tri.voronoi().vertices.shape == (9, 2)

@@ -1,5 +1,5 @@
 """Exact comparison of two distances from a common point, and the two exact predicates the
-derived structures use (orient2d and plain incircle, filter first).
+derived structures use (orient2d and plain incircle, filter first, in two variants).
 
 ``compare_distances(p, q, r)`` is the sign of |q - p|^2 - |r - p|^2, a homogeneous polynomial
 of degree 2 in the coordinates.  A floating-point filter decides it when its error bound
@@ -13,8 +13,10 @@ import math
 from numba import njit
 
 from ..predicates import _bignum as bn
-from ..predicates import (incircle_exact, incircle_filtered, orient2d_exact,
-                          orient2d_filtered)
+from ..predicates import (incircle_exact, incircle_exact_in_range, incircle_filtered,
+                          incircle_filtered_unguarded, orient2d_exact,
+                          orient2d_exact_in_range, orient2d_filtered,
+                          orient2d_filtered_unguarded)
 
 _EPS = 2.0 ** -53
 _ERRBOUND = 8.0 * _EPS
@@ -61,8 +63,12 @@ def compare_distances(px, py, qx, qy, rx, ry):
     return _compare_bignum(px, py, qx, qy, rx, ry)
 
 
+# The kernels that call orient2d or incircle come in two compiled copies, as in
+# build/incremental.py: "ordinary" for point sets where ``points_are_ordinary`` holds (the
+# unguarded filters and exact paths without big integers, which the build has compiled
+# already), "any" for every finite input.  Each pair is passed to an uncached inline body.
 @njit(cache=True, inline="always")
-def orient(ax, ay, bx, by, cx, cy):
+def orient_any(ax, ay, bx, by, cx, cy):
     """Exact orient2d: > 0 when a, b, c turn counter-clockwise."""
     d = orient2d_filtered(ax, ay, bx, by, cx, cy)
     if d != d:
@@ -71,9 +77,27 @@ def orient(ax, ay, bx, by, cx, cy):
 
 
 @njit(cache=True, inline="always")
-def incircle_sign(ax, ay, bx, by, cx, cy, dx, dy):
+def orient_ordinary(ax, ay, bx, by, cx, cy):
+    """``orient_any`` for ordinary point sets."""
+    d = orient2d_filtered_unguarded(ax, ay, bx, by, cx, cy)
+    if d != d:
+        return orient2d_exact_in_range(ax, ay, bx, by, cx, cy)
+    return d
+
+
+@njit(cache=True, inline="always")
+def incircle_any(ax, ay, bx, by, cx, cy, dx, dy):
     """Exact incircle (no perturbation): 0 exactly when the four points are cocircular."""
     d = incircle_filtered(ax, ay, bx, by, cx, cy, dx, dy)
     if d != d:
         return incircle_exact(ax, ay, bx, by, cx, cy, dx, dy)
+    return d
+
+
+@njit(cache=True, inline="always")
+def incircle_ordinary(ax, ay, bx, by, cx, cy, dx, dy):
+    """``incircle_any`` for ordinary point sets."""
+    d = incircle_filtered_unguarded(ax, ay, bx, by, cx, cy, dx, dy)
+    if d != d:
+        return incircle_exact_in_range(ax, ay, bx, by, cx, cy, dx, dy)
     return d

@@ -96,46 +96,16 @@ def _hull_normal(points, a, b):
 
 
 @njit(cache=True)
-def _gather(flat, begin, length, n):
-    """Pieces ``flat[begin[v]:begin[v] + length[v]]`` of a 1-d array, in row order."""
-    offsets = np.zeros(n + 1, dtype=np.int64)
-    for v in range(n):
-        offsets[v + 1] = offsets[v] + length[v]
-    out = np.empty(offsets[n], dtype=flat.dtype)
-    for v in range(n):
-        o = offsets[v]
-        b = begin[v]
-        for i in range(length[v]):
-            out[o + i] = flat[b + i]
-    return offsets, out
-
-
-@njit(cache=True)
-def _gather_xy(xy, begin, length, n):
-    """``_gather`` for (N, 2) corner arrays."""
-    offsets = np.zeros(n + 1, dtype=np.int64)
-    for v in range(n):
-        offsets[v + 1] = offsets[v] + length[v]
-    out = np.empty((offsets[n], 2))
-    for v in range(n):
-        o = offsets[v]
-        b = begin[v]
-        for i in range(length[v]):
-            out[o + i, 0] = xy[b + i, 0]
-            out[o + i, 1] = xy[b + i, 1]
-    return offsets, out
-
-
-@njit(cache=True)
 def fan_pass(points, triangles, neighbors, group, centers, start, corner, box, far, clip,
              capacity):
     """Regions and (with ``clip``) box-clipped cells of every vertex row, in one walk around
     each vertex's fan.
 
     Vertices are visited in the order of their start triangle, because the build leaves the
-    triangles in a spatially coherent order while the input rows are in any order.  Returns
-    (needed, region offsets, region vertices, cell offsets, cell corners); the region of v
-    is ``flat[offsets[v]:offsets[v + 1]]``: its Voronoi vertices counter-clockwise, -1 first
+    triangles in a spatially coherent order while the input rows are in any order, and the
+    results stay in that order: returns (needed, region begin, region size, region
+    vertices, cell begin, cell size, cell corners); the region of v is
+    ``flat[begin[v]:begin[v] + size[v]]``: its Voronoi vertices counter-clockwise, -1 first
     for an unbounded region (the ray of the outgoing hull edge), empty for a merged
     duplicate; likewise its cell.  When ``needed > capacity`` the cells were cut short: call
     again with ``capacity = needed``."""
@@ -217,18 +187,15 @@ def fan_pass(points, triangles, neighbors, group, centers, start, corner, box, f
                     xy[wc + i, 0] = a[i, 0]
                     xy[wc + i, 1] = a[i, 1]
             wc += na
-    reg_offsets, regions = _gather(reg, reg_begin, reg_len, n)
-    if wc > capacity:
-        return wc, reg_offsets, regions, reg_offsets, xy
-    cell_offsets, cells = _gather_xy(xy, cell_begin, cell_len, n)
-    return wc, reg_offsets, regions, cell_offsets, cells
+    return (wc, reg_begin, reg_len, reg[:w].copy(), cell_begin, cell_len,
+            xy[:min(wc, capacity)].copy())
 
 
 @njit(cache=True)
 def chain_cells(points, chain, n, box):
     """Clipped cells for collinear input (``chain``: the distinct points in order along the
     line): slabs between the perpendicular bisectors of consecutive points; a single
-    distinct point gets the whole box."""
+    distinct point gets the whole box.  Returns (begin, size, corners) as ``fan_pass``."""
     a = np.empty((8, 2))
     b = np.empty((8, 2))
     offsets = np.zeros(n + 1, dtype=np.int64)
@@ -262,6 +229,6 @@ def chain_cells(points, chain, n, box):
     w = 0
     for v in range(n):
         xy[w:w + cell_size[v]] = cells[v, :cell_size[v]]
+        offsets[v] = w
         w += cell_size[v]
-        offsets[v + 1] = w
-    return offsets, xy[:w].copy()
+    return offsets[:n].copy(), cell_size, xy[:w].copy()

@@ -59,25 +59,24 @@ def _rings(shapely, orient, geometry):
     return rings[0] if len(rings) == 1 else rings
 
 
-def clip_cells(offsets, xy, geometry):
-    """The box-clipped cells ``xy[offsets[v]:offsets[v + 1]]`` intersected with
+def clip_cells(begin, sizes, xy, geometry):
+    """The box-clipped cells ``xy[begin[v]:begin[v] + sizes[v]]`` intersected with
     ``geometry``: a list with one entry per row."""
     shapely = _shapely()
     from shapely.geometry.polygon import orient
-    n = offsets.shape[0] - 1
-    sizes = np.diff(offsets)
+    n = begin.shape[0]
     rows = np.nonzero(sizes >= 3)[0]
     cells = [np.empty((0, 2))] * n
     if rows.size == 0:
         return cells
     ring_index = np.repeat(np.arange(rows.size), sizes[rows])
-    take = np.concatenate([np.arange(offsets[r], offsets[r + 1]) for r in rows])
+    take = np.concatenate([np.arange(begin[r], begin[r] + sizes[r]) for r in rows])
     polygons = shapely.polygons(shapely.linearrings(xy[take], indices=ring_index))
     shapely.prepare(geometry)
     within = shapely.within(polygons, geometry)
     for i in np.nonzero(within)[0]:
         r = rows[i]
-        cells[r] = xy[offsets[r]:offsets[r + 1]]
+        cells[r] = xy[begin[r]:begin[r] + sizes[r]]
     rest = np.nonzero(~within)[0]
     clipped = shapely.intersection(polygons[rest], geometry)
     for i, g in zip(rest, clipped):

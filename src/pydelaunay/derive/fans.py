@@ -102,5 +102,6 @@ def sort_edges(edges):
     edges = np.sort(np.asarray(edges, dtype=np.int64).reshape(-1, 2), axis=1)
     if edges.shape[0] == 0:
         return np.empty((0, 2), dtype=np.int32)
-    order = np.lexsort((edges[:, 1], edges[:, 0]))
-    return np.ascontiguousarray(edges[order], dtype=np.int32)
+    key = edges[:, 0] * (int(edges[:, 1].max()) + 1) + edges[:, 1]
+    return np.ascontiguousarray(edges[np.argsort(key)], dtype=np.int32)
+

@@ -19,7 +19,7 @@ import numpy as np
 from numba import njit
 
 from ..build.order import _hilbert_index
-from ._exact import compare_distances, orient
+from ._exact import compare_distances, orient_any, orient_ordinary
 from .fans import fan_next
 
 
@@ -41,8 +41,8 @@ def hilbert_order(xy):
     return np.argsort(keys, kind="mergesort")
 
 
-@njit(cache=True, inline="always")
-def _walk(points, triangles, neighbors, t, x, y):
+@njit(inline="always")
+def _walk(points, triangles, neighbors, t, x, y, orient):
     """Walk from triangle t towards (x, y): (t, inside) with the triangle where it stopped
     and whether (x, y) lies in its closed region (False: it crossed the hull there)."""
     p = points
@@ -69,9 +69,9 @@ def _walk(points, triangles, neighbors, t, x, y):
             return t, True
 
 
-@njit(cache=True)
-def find_triangles(points, triangles, neighbors, start, corner, xy, order):
-    """The triangle containing each query (-1 outside the hull), smallest index on ties."""
+@njit(inline="always")
+def _find_triangles(points, triangles, neighbors, start, corner, xy, order, orient):
+    """Body of ``find_triangles`` (``orient``: one of the exact orient2d variants)."""
     p = points
     out = np.empty(xy.shape[0], dtype=np.int32)
     t = 0
@@ -79,7 +79,7 @@ def find_triangles(points, triangles, neighbors, start, corner, xy, order):
         qi = order[i]
         x = xy[qi, 0]
         y = xy[qi, 1]
-        t, inside = _walk(points, triangles, neighbors, t, x, y)
+        t, inside = _walk(points, triangles, neighbors, t, x, y, orient)
         if not inside:
             out[qi] = -1
             continue
@@ -111,10 +111,10 @@ def find_triangles(points, triangles, neighbors, start, corner, xy, order):
     return out
 
 
-@njit(cache=True)
-def nearest_vertices(points, triangles, neighbors, offsets, targets, xy, order, first):
-    """The nearest vertex of each query (smallest row on exact ties); ``first`` is a vertex
-    to start from when there are no triangles."""
+@njit(inline="always")
+def _nearest_vertices(points, triangles, neighbors, offsets, targets, xy, order, first,
+                      orient):
+    """Body of ``nearest_vertices``."""
     p = points
     out = np.empty(xy.shape[0], dtype=np.int32)
     n = offsets.shape[0] - 1
@@ -127,7 +127,7 @@ def nearest_vertices(points, triangles, neighbors, offsets, targets, xy, order, 
         x = xy[qi, 0]
         y = xy[qi, 1]
         if triangles.shape[0] > 0:
-            t, inside = _walk(points, triangles, neighbors, t, x, y)
+            t, inside = _walk(points, triangles, neighbors, t, x, y, orient)
             v = triangles[t, 0]
         # greedy descent
         improved = True
@@ -157,3 +157,41 @@ def nearest_vertices(points, triangles, neighbors, offsets, targets, xy, order, 
                     top += 1
         out[qi] = best
     return out
+
+
+@njit(cache=True)
+def _find_ordinary(points, triangles, neighbors, start, corner, xy, order):
+    return _find_triangles(points, triangles, neighbors, start, corner, xy, order,
+                           orient_ordinary)
+
+
+@njit(cache=True)
+def _find_any(points, triangles, neighbors, start, corner, xy, order):
+    return _find_triangles(points, triangles, neighbors, start, corner, xy, order, orient_any)
+
+
+@njit(cache=True)
+def _nearest_ordinary(points, triangles, neighbors, offsets, targets, xy, order, first):
+    return _nearest_vertices(points, triangles, neighbors, offsets, targets, xy, order, first,
+                             orient_ordinary)
+
+
+@njit(cache=True)
+def _nearest_any(points, triangles, neighbors, offsets, targets, xy, order, first):
+    return _nearest_vertices(points, triangles, neighbors, offsets, targets, xy, order, first,
+                             orient_any)
+
+
+def find_triangles(points, triangles, neighbors, start, corner, xy, order, ordinary):
+    """The triangle containing each query (-1 outside the hull), smallest index on ties;
+    ``ordinary``: whether points and queries together pass ``points_are_ordinary``."""
+    run = _find_ordinary if ordinary else _find_any
+    return run(points, triangles, neighbors, start, corner, xy, order)
+
+
+def nearest_vertices(points, triangles, neighbors, offsets, targets, xy, order, first,
+                     ordinary):
+    """The nearest vertex of each query (smallest row on exact ties); ``first`` is a vertex
+    to start from when there are no triangles."""
+    run = _nearest_ordinary if ordinary else _nearest_any
+    return run(points, triangles, neighbors, offsets, targets, xy, order, first)

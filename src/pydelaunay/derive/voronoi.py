@@ -9,10 +9,12 @@ the exact incircle test of the one's corners and the other's apex is exactly zer
 vertex of degree d >= 4 appears once and the edges inside the polygon give no ridge.  A hull
 edge gives a ray from the circumcentre of its triangle along the edge's outward normal.
 """
+import math
+
 import numpy as np
 from numba import njit
 
-from ._exact import incircle_sign
+from ._exact import incircle_any, incircle_ordinary
 
 
 @njit(cache=True)
@@ -23,8 +25,8 @@ def _find(parent, t):
     return t
 
 
-@njit(cache=True)
-def cocircular_groups(points, triangles, neighbors):
+@njit(inline="always")
+def _groups(points, triangles, neighbors, incircle):
     """Label the triangles by Voronoi vertex: ``group[t]`` for every triangle, equal for
     triangles joined through edges whose four corners are exactly cocircular; ``first[g]``
     the smallest triangle of group g (groups are numbered in the order of these)."""
@@ -47,7 +49,7 @@ def cocircular_groups(points, triangles, neighbors):
                 d = triangles[u, 1]
                 if d == e0 or d == e1:
                     d = triangles[u, 2]
-            if incircle_sign(p[a, 0], p[a, 1], p[b, 0], p[b, 1], p[c, 0], p[c, 1],
+            if incircle(p[a, 0], p[a, 1], p[b, 0], p[b, 1], p[c, 0], p[c, 1],
                              p[d, 0], p[d, 1]) == 0.0:
                 ra = _find(parent, t)
                 rb = _find(parent, u)
@@ -71,8 +73,27 @@ def cocircular_groups(points, triangles, neighbors):
 
 
 @njit(cache=True)
+def cocircular_groups_ordinary(points, triangles, neighbors):
+    return _groups(points, triangles, neighbors, incircle_ordinary)
+
+
+@njit(cache=True)
+def cocircular_groups_any(points, triangles, neighbors):
+    return _groups(points, triangles, neighbors, incircle_any)
+
+
+def cocircular_groups(points, triangles, neighbors, ordinary):
+    """``_groups`` with the exact incircle for ordinary points (``points_are_ordinary``) or
+    for any points."""
+    run = cocircular_groups_ordinary if ordinary else cocircular_groups_any
+    return run(points, triangles, neighbors)
+
+
+@njit(cache=True)
 def circumcenters(points, triangles, rows):
-    """Circumcentres of ``triangles[rows]``, computed relative to the first corner."""
+    """Circumcentres of ``triangles[rows]``, computed relative to the first corner with the
+    differences scaled by a power of two (exact) to magnitude ~1, so that neither tiny nor
+    huge coordinates underflow or overflow the products."""
     out = np.empty((rows.shape[0], 2))
     for i in range(rows.shape[0]):
         t = rows[i]
@@ -85,11 +106,28 @@ def circumcenters(points, triangles, rows):
         by = points[b, 1] - ay
         cx = points[c, 0] - ax
         cy = points[c, 1] - ay
+        e = 0
+        big = max(max(abs(bx), abs(by)), max(abs(cx), abs(cy)))
+        if not (2.0 ** -400 < big < 2.0 ** 400):
+            _, e = math.frexp(big)
+            bx = math.ldexp(bx, -e)
+            by = math.ldexp(by, -e)
+            cx = math.ldexp(cx, -e)
+            cy = math.ldexp(cy, -e)
         bb = bx * bx + by * by
         cc = cx * cx + cy * cy
         d = 2.0 * (bx * cy - by * cx)
-        out[i, 0] = ax + (cy * bb - by * cc) / d
-        out[i, 1] = ay + (bx * cc - cx * bb) / d
+        if d <= 0.0:
+            # why: a counter-clockwise sliver whose rounded cross product vanishes; its
+            # centre is nearly at infinity on the correct side
+            d = 2.0 ** -1000
+        ux = (cy * bb - by * cc) / d
+        uy = (bx * cc - cx * bb) / d
+        if e != 0:
+            ux = math.ldexp(ux, e)
+            uy = math.ldexp(uy, e)
+        out[i, 0] = ax + ux
+        out[i, 1] = ay + uy
     return out
 
 

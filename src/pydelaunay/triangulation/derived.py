@@ -10,6 +10,7 @@ from collections.abc import Sequence
 
 import numpy as np
 
+from ..build.incremental import points_are_ordinary
 from ..derive import clip as _clip
 from ..derive import graphs as _graphs
 from ..derive import locate as _locate
@@ -26,19 +27,20 @@ class CellList(Sequence):
 
     Attributes
     ----------
-    offsets : (n + 1,) int64
-        Row i's corners are ``xy[offsets[i]:offsets[i + 1]]``.
+    begin, size : (n,) int64
+        Row i's corners are ``xy[begin[i]:begin[i] + size[i]]``.
     xy : (N, 2) float64
-        All corners, cell after cell.
+        All corners, cell after cell (in the order the cells were built, not by row).
     """
 
-    def __init__(self, offsets, xy):
-        self.offsets = offsets
+    def __init__(self, begin, size, xy):
+        self.begin = begin
+        self.size = size
         self.xy = xy
         self.xy.flags.writeable = False
 
     def __len__(self):
-        return self.offsets.shape[0] - 1
+        return self.begin.shape[0]
 
     def __getitem__(self, i):
         if isinstance(i, slice):
@@ -48,16 +50,19 @@ class CellList(Sequence):
             i += len(self)
         if not 0 <= i < len(self):
             raise IndexError(f"cell index {i} out of range for {len(self)} cells")
-        return self.xy[self.offsets[i]:self.offsets[i + 1]]
+        return self.xy[self.begin[i]:self.begin[i] + self.size[i]]
 
     def areas(self):
         """(n,) float64: the area of every cell (shoelace formula)."""
         n = len(self)
-        sizes = np.diff(self.offsets)
-        cell = np.repeat(np.arange(n), sizes)
-        nxt = np.arange(1, self.xy.shape[0] + 1)
-        nonempty = np.nonzero(sizes)[0]
-        nxt[self.offsets[nonempty + 1] - 1] = self.offsets[nonempty]
+        cell = np.full(self.xy.shape[0], -1, dtype=np.int64)
+        rows = np.nonzero(self.size)[0]
+        order = rows[np.argsort(self.begin[rows], kind="stable")]
+        cell[:] = np.repeat(order, self.size[order])
+        first = np.repeat(self.begin[order], self.size[order])
+        last = first + np.repeat(self.size[order], self.size[order]) - 1
+        idx = np.arange(self.xy.shape[0])
+        nxt = np.where(idx == last, first, idx + 1)
         x, y = self.xy[:, 0], self.xy[:, 1]
         cross = x * y[nxt] - x[nxt] * y
         return 0.5 * np.bincount(cell, weights=cross, minlength=n)
@@ -104,7 +109,7 @@ class Voronoi:
     furthest_site = False
 
     def __init__(self, points, vertices, triangle_vertex, ridge_points, ridge_vertices,
-                 ridge_directions, point_region, region_offsets, region_flat):
+                 ridge_directions, point_region, region_begin, region_size, region_flat):
         self.points = points
         self.vertices = vertices
         self.triangle_vertex = triangle_vertex
@@ -112,8 +117,7 @@ class Voronoi:
         self.ridge_vertices = ridge_vertices
         self.ridge_directions = ridge_directions
         self.point_region = point_region
-        self.region_offsets = region_offsets
-        self.region_flat = region_flat
+        self._region_parts = (region_begin, region_size, region_flat)
         self.cells = None
         self.clip = None
         self._regions = None
@@ -121,9 +125,8 @@ class Voronoi:
     @property
     def regions(self):
         if self._regions is None:
-            flat = self.region_flat.tolist()
-            off = self.region_offsets.tolist()
-            self._regions = [flat[off[i]:off[i + 1]] for i in range(len(off) - 1)]
+            begin, size, flat = (a.tolist() for a in self._region_parts)
+            self._regions = [flat[b:b + k] for b, k in zip(begin, size)]
         return self._regions
 
     def cell_areas(self):
@@ -205,6 +208,10 @@ class _Derived:
         cols = np.concatenate([edges[:, 1], edges[:, 0]])
         return csr_matrix((np.concatenate([w, w]), (rows, cols)), shape=(n, n))
 
+    def _ordinary_with(self, q):
+        """Whether the points and the queries together suit the fast exact predicates."""
+        return bool(points_are_ordinary(np.concatenate([self.points, q])))
+
     def _adjacency(self):
         edges, _ = self._graph_edges()
         return adjacency(edges, self.points.shape[0])
@@ -261,7 +268,7 @@ class _Derived:
 
     def _voronoi_2d(self, box):
         p, tri, nbr = self.points, self.triangles, self.neighbors
-        group, first = _voronoi.cocircular_groups(p, tri, nbr)
+        group, first = _voronoi.cocircular_groups(p, tri, nbr, points_are_ordinary(p))
         centers = _voronoi.circumcenters(p, tri, first)
         rp, rv, rd = _voronoi.ridges(p, tri, nbr, group)
         start, corner = fan_starts(tri, nbr, p.shape[0])
@@ -277,11 +284,11 @@ class _Derived:
             capacity = 3 * tri.shape[0] + 16 * on_hull.size + 1024
         args = (p, tri, nbr, group, centers, start, corner,
                 np.zeros(4) if box is None else box, far, box is not None)
-        needed, offsets, flat, cell_offsets, xy = _clip.fan_pass(*args, capacity)
-        if needed > capacity:
-            needed, offsets, flat, cell_offsets, xy = _clip.fan_pass(*args, needed)
-        vor = Voronoi(p, centers, group, rp, rv, rd, self.vertex_map.copy(), offsets, flat)
-        return vor, (cell_offsets, xy)
+        out = _clip.fan_pass(*args, capacity)
+        if out[0] > capacity:
+            out = _clip.fan_pass(*args, out[0])
+        vor = Voronoi(p, centers, group, rp, rv, rd, self.vertex_map.copy(), *out[1:4])
+        return vor, out[4:]
 
     def _voronoi_low(self):
         n = self.points.shape[0]
@@ -292,11 +299,11 @@ class _Derived:
             a, b = self.points[self.hull[0]], self.points[self.hull[1]]
             d = np.array([b[1] - a[1], a[0] - b[0]])
             rd[:] = d / np.hypot(d[0], d[1])
-        offsets = np.concatenate([[0], np.cumsum(reps)]).astype(np.int64)
+        begin = np.cumsum(reps) - reps
         flat = np.full(int(reps.sum()), -1, dtype=np.int32)
         return Voronoi(self.points, np.empty((0, 2)), np.empty(0, np.int32), rp,
                        np.full((rp.shape[0], 2), -1, np.int32), rd, self.vertex_map.copy(),
-                       offsets, flat)
+                       begin, reps.astype(np.int64), flat)
 
     # -- proximity graphs -------------------------------------------------------------------
     def emst(self, sparse=False):
@@ -444,7 +451,7 @@ class _Derived:
         start, corner = fan_starts(self.triangles, self.neighbors, self.points.shape[0])
         order = _locate.hilbert_order(q)
         out = _locate.find_triangles(self.points, self.triangles, self.neighbors, start,
-                                     corner, q, order)
+                                     corner, q, order, self._ordinary_with(q))
         return out.reshape(shape)
 
     def nearest_vertex(self, xy):
@@ -459,5 +466,6 @@ class _Derived:
         offsets, targets = self._adjacency()
         order = _locate.hilbert_order(q)
         out = _locate.nearest_vertices(self.points, self.triangles, self.neighbors, offsets,
-                                       targets, q, order, int(self.vertex_map[0]))
+                                       targets, q, order, int(self.vertex_map[0]),
+                                       self._ordinary_with(q))
         return out.reshape(shape)

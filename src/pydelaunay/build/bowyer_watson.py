@@ -22,8 +22,11 @@ from numba import njit
 
 from ..mesh.topology import GHOST, init_triangle, link, nxt, prv
 from .incremental import (OK, _first_triangle, _incircle_any, _incircle_ordinary, _locate,
-                          _orient_any, _orient_ordinary, count_real, extract,
-                          points_are_ordinary)
+                          _orient_any, _orient_ordinary, count_real, extract, incircle_call,
+                          orient_call, points_are_ordinary)
+from .tracelog import (ADDED, K_CAVITY, K_DUPLICATE, NONE, REMOVED, event, relabel, slot,
+                       slots)
+from .tracelog import start as log_start
 from .flip import ghost_edge
 from .order import gather_rows, insertion_order
 
@@ -69,17 +72,18 @@ def _in_conflict(pts, tv, u, p, stats, orient, incircle):
 
 @njit(cache=True, inline="always")
 def _insert(pts, tv, tn, ntri, p, start, mark, cavity, bnd, start_of, stats, dup_of, orient,
-            incircle):
+            incircle, log=None):
     """Insert point ``p`` into the ghost-closed Delaunay triangulation by Bowyer-Watson.
 
     ``mark`` (one stamp per slot), ``cavity`` and the (k, 3) ``bnd`` are scratch of at least
     the slot capacity (plus 2 rows for ``bnd``), ``start_of`` of n + 1 entries. Returns the
-    new slot count and a real triangle at p (for the next walk).
+    new slot count and a real triangle at p (for the next walk). ``log``: see ``tracelog``.
     """
-    t, zeros, where = _locate(pts, tv, tn, start, p, stats, orient)
+    t, zeros, where = _locate(pts, tv, tn, start, p, stats, orient, log)
     if zeros == 2:
         dup_of[p] = tv[4 * t + where]
         stats[S_DUPLICATES] += 1
+        event(log, K_DUPLICATE, p, dup_of[p], NONE, 0)
         return ntri, t
     # the located triangle holds p inside or on an edge (inside its circle: no test needed)
     # or is a ghost whose hull edge has p strictly outside
@@ -115,6 +119,8 @@ def _insert(pts, tv, tn, ntri, p, start, mark, cavity, bnd, start_of, stats, dup
                 nb += 1
     # a disk whose vertices all lie on its boundary: nb == ncav + 2 new triangles, in the
     # cavity's slots and two new ones
+    event(log, K_CAVITY, p, NONE, NONE, ncav)
+    slots(log, REMOVED, tv, cavity, ncav)
     cavity[ncav] = ntri
     cavity[ncav + 1] = ntri + 1
     ntri += 2
@@ -134,6 +140,7 @@ def _insert(pts, tv, tn, ntri, p, start, mark, cavity, bnd, start_of, stats, dup
         link(tn, 4 * s, 4 * start_of[b + 1] + 1)
         if start < 0 and tv[4 * s] != GHOST and b != GHOST:
             start = s
+        slot(log, ADDED, tv, s)
     stats[S_CREATED] += nb
     stats[S_DESTROYED] += ncav
     stats[S_CAVITY_SUM] += ncav
@@ -142,18 +149,20 @@ def _insert(pts, tv, tn, ntri, p, start, mark, cavity, bnd, start_of, stats, dup
 
 
 @njit(cache=True, inline="always")
-def _build(pts, tv, tn, mark, cavity, bnd, start_of, stats, dup_of, orient, incircle):
+def _build(pts, tv, tn, mark, cavity, bnd, start_of, stats, dup_of, orient, incircle,
+           log=None):
     status, a, b, c = _first_triangle(pts, stats, orient)
     if status != OK:
         return status, 0
     ntri = init_triangle(tv, tn, a, b, c)
+    log_start(log, tv, ntri)
     stats[S_CREATED] += 4
     start = 0
     for p in range(1, pts.shape[0]):
         if p == a or p == b or p == c:
             continue
         ntri, start = _insert(pts, tv, tn, ntri, p, start, mark, cavity, bnd, start_of,
-                              stats, dup_of, orient, incircle)
+                              stats, dup_of, orient, incircle, log)
     return OK, ntri
 
 
@@ -170,7 +179,14 @@ def _build_any(pts, tv, tn, mark, cavity, bnd, start_of, stats, dup_of):
                   _orient_any, _incircle_any)
 
 
-def triangulate(pts, seed=0x5EED):
+@njit(cache=True)
+def _build_traced(pts, tv, tn, mark, cavity, bnd, start_of, stats, dup_of, log):
+    """``_build_any`` filling the event ``log`` (see ``incremental.triangulate_traced``)."""
+    return _build(pts, tv, tn, mark, cavity, bnd, start_of, stats, dup_of,
+                  orient_call, incircle_call, log)
+
+
+def triangulate(pts, seed=0x5EED, log=None):
     """Delaunay triangulation of ``pts`` by Bowyer-Watson insertion in BRIO/Hilbert order
     (the calling convention of ``triangulation._algorithm``).
 
@@ -179,12 +195,14 @@ def triangulate(pts, seed=0x5EED):
     pts : (n, 2) float64, C-contiguous, finite, n >= 1
     seed : int
         Seed of the BRIO rounds (changes the counters, never the result).
+    log : optional
+        An event log to fill (``tracelog``), in input rows.
 
     Returns
     -------
     (status, triangles, neighbors, hull, dup_rows, stats)
     """
-    return _run(pts, insertion_order(pts, seed))
+    return _run(pts, insertion_order(pts, seed), log)
 
 
 def triangulate_in_order(pts):
@@ -193,7 +211,7 @@ def triangulate_in_order(pts):
     return _run(pts, np.arange(pts.shape[0]))
 
 
-def _run(pts, order):
+def _run(pts, order, log=None):
     n = pts.shape[0]
     spts = gather_rows(pts, order)
     cap = max(2 * n, 4)
@@ -206,7 +224,12 @@ def _run(pts, order):
     stats = np.zeros(len(STAT_NAMES), dtype=np.int64)
     dup_of = np.full(n, -1, dtype=np.int32)
     build = _build_ordinary if points_are_ordinary(spts) else _build_any
-    status, ntri = build(spts, tv, tn, mark, cavity, bnd, start_of, stats, dup_of)
+    if log is None:
+        status, ntri = build(spts, tv, tn, mark, cavity, bnd, start_of, stats, dup_of)
+    else:
+        status, ntri = _build_traced(spts, tv, tn, mark, cavity, bnd, start_of, stats,
+                                     dup_of, log)
+        relabel(log, order)
     counters = {name: int(v) for name, v in zip(STAT_NAMES, stats)}
     dup_rows = np.full(n, -1, dtype=np.int64)
     hits = np.nonzero(dup_of >= 0)[0]

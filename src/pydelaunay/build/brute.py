@@ -22,7 +22,9 @@ from numba import njit
 
 from .flip import sorted_distinct
 from .incremental import (ALL_COLLINEAR, OK, SINGLE_POINT, _incircle_any, _incircle_ordinary,
-                          _orient_any, _orient_ordinary, points_are_ordinary)
+                          _orient_any, _orient_ordinary, incircle_call, orient_call,
+                          points_are_ordinary)
+from .tracelog import ADDED, K_EMPTY_CIRCLE, NONE, event, relabel, triangle
 
 #: The largest number of distinct points ``triangulate`` accepts: about 0.2 s on uniform
 #: random points on the 2-core development machine, about 2 s on points of a circle (where
@@ -35,7 +37,7 @@ STAT_NAMES = ("orient2d_calls", "orient2d_exact", "incircle_calls", "incircle_ex
 
 
 @njit(cache=True, inline="always")
-def _empty_circle_triangles(pts, out, stats, orient, incircle):
+def _empty_circle_triangles(pts, out, stats, orient, incircle, log=None):
     """Write every Delaunay triangle of the distinct ``pts`` (counter-clockwise, rows of
     ``pts``) into ``out`` (room for 2n); returns their number, or -1 when ``out`` is full
     (cannot happen: a triangulation of n points has fewer than 2n triangles)."""
@@ -73,6 +75,8 @@ def _empty_circle_triangles(pts, out, stats, orient, incircle):
                 if empty:
                     if m == out.shape[0]:
                         return -1
+                    event(log, K_EMPTY_CIRCLE, NONE, NONE, NONE, 0)
+                    triangle(log, ADDED, a, b, c)
                     out[m, 0] = a
                     out[m, 1] = b
                     out[m, 2] = c
@@ -95,6 +99,12 @@ def _brute_ordinary(pts, out, stats):
 def _brute_any(pts, out, stats):
     """``_empty_circle_triangles`` for any finite input."""
     return _empty_circle_triangles(pts, out, stats, _orient_any, _incircle_any)
+
+
+@njit(cache=True)
+def _brute_traced(pts, out, stats, log):
+    """``_brute_any`` filling the event ``log`` (see ``incremental.triangulate_traced``)."""
+    return _empty_circle_triangles(pts, out, stats, orient_call, incircle_call, log)
 
 
 def neighbors_and_hull(triangles, nverts):
@@ -128,11 +138,12 @@ def neighbors_and_hull(triangles, nverts):
     return neighbors, hull
 
 
-def triangulate(pts):
+def triangulate(pts, log=None):
     """Delaunay triangulation by the brute-force empty-circle test (an oracle for small n).
 
     The calling convention of the build modules (see ``triangulation._algorithm``); ``stats``
-    adds ``triples_tested`` (n choose 3) to the common counters.
+    adds ``triples_tested`` (n choose 3) to the common counters. ``log``: an event log to
+    fill (``tracelog``), in input rows.
 
     Raises
     ------
@@ -150,7 +161,11 @@ def triangulate(pts):
     if n >= 3:
         out = np.empty((2 * n, 3), dtype=np.int32)
         kernel = _brute_ordinary if points_are_ordinary(spts) else _brute_any
-        m = kernel(spts, out, counters)
+        if log is None:
+            m = kernel(spts, out, counters)
+        else:
+            m = _brute_traced(spts, out, counters, log)
+            relabel(log, labels)
         if m < 0:
             raise RuntimeError("internal error: more empty-circle triangles than 2n")
     stats = {name: int(v) for name, v in zip(STAT_NAMES, counters)}

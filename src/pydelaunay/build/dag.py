@@ -57,7 +57,11 @@ from ..mesh.topology import GHOST, flip, init_triangle, nxt, prv, split_edge, sp
 from .order import gather_rows, insertion_order
 from .incremental import (ALL_COLLINEAR, OK, SINGLE_POINT, _incircle_any,
                           _incircle_ordinary, _orient_any, _orient_ordinary,
-                          points_are_ordinary)
+                          incircle_call, orient_call, points_are_ordinary)
+from .tracelog import (K_DAG_TEST, K_DUPLICATE, K_FLIP, K_LOCATE, K_SPLIT_EDGE, NONE, TOUCHED,
+                       added, edge_begin, event, flip_end, legalize, relabel, slot,
+                       split_triangle_begin)
+from .tracelog import start as log_start
 
 # symbolic vertices (GHOST, -1, closes the bounding triangle); more negative = farther
 SYM1 = -2    # p_-1, far east
@@ -200,7 +204,7 @@ def _test(links, v, c0, c1, a, b):
 
 
 @njit(cache=True, inline="always")
-def _locate(pts, links, p, stats, orient):
+def _locate(pts, links, p, stats, orient, log=None):
     """Descend the DAG from the root to the leaf whose triangle contains p (closed)."""
     qx = pts[p, 0]
     qy = pts[p, 1]
@@ -218,6 +222,7 @@ def _locate(pts, links, p, stats, orient):
             c1 = -2 - c1
         a = links[v, 2]
         b = links[v, 3]
+        event(log, K_DAG_TEST, p, a, b, v)
         if a >= 0 and b >= 0:
             o, e = orient(pts[a, 0], pts[a, 1], pts[b, 0], pts[b, 1], qx, qy)
             tests += 1
@@ -236,11 +241,13 @@ def _locate(pts, links, p, stats, orient):
 
 @njit(cache=True, inline="always")
 def _insert(pts, tv, tn, ntri, links, nn, slot_node, p, stack, stats, dup_of,
-            orient, incircle):
+            orient, incircle, log=None):
     """Insert real point p (Insert of the book, with LegalizeEdge as a loop over a stack of
-    corners opposite p). Returns the new slot and node counts."""
-    leaf = _locate(pts, links, p, stats, orient)
+    corners opposite p). Returns the new slot and node counts. ``log``: see ``tracelog``."""
+    leaf = _locate(pts, links, p, stats, orient, log)
     t = links[leaf, 2]
+    event(log, K_LOCATE, p, NONE, NONE, leaf)
+    slot(log, TOUCHED, tv, t)
     zeros = 0
     where = 0
     lone = 0
@@ -255,6 +262,7 @@ def _insert(pts, tv, tn, ntri, links, nn, slot_node, p, stack, stats, dup_of,
         # p coincides with the vertex between the two edges it lies on
         dup_of[p] = tv[4 * t + lone]
         stats[S_DUPLICATES] += 1
+        event(log, K_DUPLICATE, p, dup_of[p], NONE, 0)
         return ntri, nn
     if zeros == 1:
         # p on the edge opposite corner `where` (real-real: p is never on a line through a
@@ -267,7 +275,9 @@ def _insert(pts, tv, tn, ntri, links, nn, slot_node, p, stack, stats, dup_of,
         d = tv[tn[c]]
         t3 = ntri
         t4 = ntri + 1
+        edge_begin(log, K_SPLIT_EDGE, p, tv, tn, c)
         split_edge(tv, tn, c, p, t3, t4)
+        added(log, tv, t, t3, u, t4)
         ntri += 2
         first = nn
         nn = _leaf(links, nn, t, slot_node)       # (a, b, p)
@@ -293,7 +303,9 @@ def _insert(pts, tv, tn, ntri, links, nn, slot_node, p, stack, stats, dup_of,
         v2 = tv[4 * t + 2]
         t1 = ntri
         t2 = ntri + 1
+        split_triangle_begin(log, p, tv, t)
         split_triangle(tv, tn, t, p, t1, t2)
+        added(log, tv, t, t1, t2, -1)
         ntri += 2
         h = nn
         nn += 2
@@ -318,11 +330,15 @@ def _insert(pts, tv, tn, ntri, links, nn, slot_node, p, stack, stats, dup_of,
         e = tn[c]
         u = e >> 2
         d = tv[e]
-        if _illegal(pts, tv[4 * t + nxt(k)], tv[4 * t + prv(k)], d, p, stats, orient,
-                    incircle):
+        illegal = _illegal(pts, tv[4 * t + nxt(k)], tv[4 * t + prv(k)], d, p, stats, orient,
+                           incircle)
+        legalize(log, p, tv, c, illegal)
+        if illegal:
             node_t = slot_node[t]
             node_u = slot_node[u]
+            edge_begin(log, K_FLIP, p, tv, tn, c)
             j2 = flip(tv, tn, c)
+            flip_end(log, tv, c, j2)
             first = nn
             nn = _leaf(links, nn, t, slot_node)       # (p, b, d)
             nn = _leaf(links, nn, u, slot_node)       # (d, x, p)
@@ -339,7 +355,7 @@ def _insert(pts, tv, tn, ntri, links, nn, slot_node, p, stack, stats, dup_of,
 
 @njit(cache=True, inline="always")
 def _build(pts, tv, tn, state, links, slot_node, stack, stats, dup_of, orient,
-           incircle):
+           incircle, log=None):
     """Insert rows ``state[0]`` .. n-1; ``state`` = (next row, slots, nodes). Returns OK,
     or NEED_SPACE when fewer free nodes are left than one more insertion could need."""
     n = pts.shape[0]
@@ -356,7 +372,7 @@ def _build(pts, tv, tn, state, links, slot_node, stack, stats, dup_of, orient,
             state[2] = nn
             return NEED_SPACE
         ntri, nn = _insert(pts, tv, tn, ntri, links, nn, slot_node, p, stack, stats,
-                           dup_of, orient, incircle)
+                           dup_of, orient, incircle, log)
         p += 1
     state[0] = p
     state[1] = ntri
@@ -375,6 +391,16 @@ def _build_ordinary(pts, tv, tn, state, links, slot_node, stack, stats, dup_of):
 def _build_any(pts, tv, tn, state, links, slot_node, stack, stats, dup_of):
     return _build(pts, tv, tn, state, links, slot_node, stack, stats, dup_of,
                   _orient_any, _incircle_any)
+
+
+@njit(cache=True)
+def _build_traced(pts, tv, tn, state, links, slot_node, stack, stats, dup_of, log):
+    """``_build_any`` filling the event ``log`` (see ``incremental.triangulate_traced``);
+    the first call (``state[0] == 0``) logs the bounding triangle and its ghosts."""
+    if state[0] == 0:
+        log_start(log, tv, state[1])
+    return _build(pts, tv, tn, state, links, slot_node, stack, stats, dup_of,
+                  orient_call, incircle_call, log)
 
 
 @njit(cache=True)
@@ -421,7 +447,7 @@ def _extract(tv, tn, ntri, labels, triangles, neighbors, newid):
     return hull
 
 
-def triangulate(pts, seed=SEED, order="brio"):
+def triangulate(pts, seed=SEED, order="brio", log=None):
     """Delaunay triangulation of ``pts`` by randomized incremental insertion with the history
     DAG (the calling convention of ``triangulation._algorithm``).
 
@@ -439,6 +465,9 @@ def triangulate(pts, seed=SEED, order="brio"):
         expected O(n log n) bounds while consecutive descents share their DAG paths in cache: at a
         million uniform points the build is 3-5x faster than in random order, whose
         nodes are cold in memory.
+    log : optional
+        An event log to fill (``tracelog``), in input rows; the symbolic vertices keep
+        their negative indices.
 
     Returns
     -------
@@ -468,12 +497,18 @@ def triangulate(pts, seed=SEED, order="brio"):
     dup_of = np.full(n, -1, dtype=np.int32)
     state = np.array([0, _start(tv, tn, links, slot_node), 1], dtype=np.int64)
     stats[S_CREATED] = 1
-    build = _build_ordinary if points_are_ordinary(spts) else _build_any
+    if log is None:
+        build = _build_ordinary if points_are_ordinary(spts) else _build_any
+    else:
+        def build(*args):
+            return _build_traced(*args, log)
     while build(spts, tv, tn, state, links, slot_node, stack, stats,
                 dup_of) == NEED_SPACE:
         used = int(state[2])
         links = np.concatenate([links[:used], np.empty((used, 4), dtype=np.int32)])
     del links, stack
+    if log is not None:
+        relabel(log, order)
     ntri = int(state[1])
     stats[S_NODES] = stats[S_CREATED]
     counters = {name: int(v) for name, v in zip(STAT_NAMES, stats)}

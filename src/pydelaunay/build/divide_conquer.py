@@ -44,8 +44,10 @@ from numba import njit
 
 from .incremental import (ALL_COLLINEAR, OK, SINGLE_POINT, _incircle_any,
                           _incircle_ordinary, _orient_any, _orient_ordinary,
-                          points_are_ordinary)
+                          incircle_call, orient_call, points_are_ordinary)
 from .order import radix_argsort
+from .tracelog import (EDGE_ADDED, EDGE_REMOVED, K_DELETE_EDGE, K_LEAF, K_MERGE, K_MERGE_STEP,
+                       NONE, edge, event, relabel)
 
 # the allocator state, then the counters, in the ``st`` array
 A_FREE, A_NEXT, S_ORIENT, S_ORIENT_EXACT, S_INCIRCLE, S_INCIRCLE_EXACT, S_CREATED_E, \
@@ -70,7 +72,7 @@ SELECT_BELOW = 64        # smaller subproblems are cut at their exact median
 # ---------------------------------------------------------------------------------------
 # the edge structure: q[4e] = Org(e), q[4e + 1] = Onext(e), q[4e + 2] = Oprev(e)
 @njit(cache=True, inline="always")
-def _make_edge(q, st, a, b):
+def _make_edge(q, st, a, b, log=None):
     """A new isolated edge a -> b (G&S MakeEdge); returns its directed index (even).
 
     Edge slots come from the free list ``st[A_FREE]`` (deleted edges, chained through their
@@ -93,6 +95,7 @@ def _make_edge(q, st, a, b):
     q[c + 6] = e + 1
     q[c + 7] = -2
     st[S_CREATED_E] += 1
+    edge(log, EDGE_ADDED, a, b)
     return e
 
 
@@ -109,17 +112,18 @@ def _splice(q, a, b):
 
 
 @njit(cache=True, inline="always")
-def _connect(q, st, a, b):
+def _connect(q, st, a, b, log=None):
     """A new edge from ``Dest(a)`` to ``Org(b)`` in the face left of ``a`` and ``b``."""
-    e = _make_edge(q, st, q[4 * (a ^ 1)], q[4 * b])
+    e = _make_edge(q, st, q[4 * (a ^ 1)], q[4 * b], log)
     _splice(q, e, q[4 * (a ^ 1) + 2])          # Lnext(a)
     _splice(q, e ^ 1, b)
     return e
 
 
 @njit(cache=True, inline="always")
-def _delete(q, st, e):
+def _delete(q, st, e, log=None):
     """Remove edge ``e`` (both directions) and put its slot on the free list."""
+    edge(log, EDGE_REMOVED, q[4 * e], q[4 * (e ^ 1)])
     _splice(q, e, q[4 * e + 2])
     _splice(q, e ^ 1, q[4 * (e ^ 1) + 2])
     e &= ~1
@@ -144,7 +148,7 @@ def _incircle_v(pts, a, b, c, d, incircle):
 
 
 @njit(cache=True, _nrt=False, inline="always")
-def _candidate(pts, q, st, cand, ring, stop, bo, bd, orient, incircle):
+def _candidate(pts, q, st, cand, ring, stop, bo, bd, orient, incircle, log=None):
     """The rising bubble's candidate on one side of the base line ``bo -> bd``: ``cand`` is
     the first edge after the base line around its end (``ring`` 1: counter-clockwise,
     Onext, on the left; 2: clockwise, Oprev, on the right) and ``stop`` the base line's
@@ -166,7 +170,8 @@ def _candidate(pts, q, st, cand, ring, stop, bo, bd, orient, incircle):
         n_in_x += x
         if s <= 0.0:
             break
-        _delete(q, st, cand)
+        event(log, K_DELETE_EDGE, NONE, q[4 * cand], q[4 * (cand ^ 1)], 0)
+        _delete(q, st, cand, log)
         cand = nx
         nx = q[4 * cand + ring]
         deleted = True
@@ -180,7 +185,7 @@ def _candidate(pts, q, st, cand, ring, stop, bo, bd, orient, incircle):
 
 
 @njit(cache=True, _nrt=False, inline="always")
-def merge_halves(pts, q, st, ldo, ldi, rdi, rdo, orient, incircle):
+def merge_halves(pts, q, st, ldo, ldi, rdi, rdo, orient, incircle, log=None):
     """Stitch the triangulations of a left and a right half (G&S section 8, the merge).
 
     ``ldo`` / ``ldi``: the counter-clockwise hull edge out of the left half's first vertex
@@ -211,7 +216,8 @@ def merge_halves(pts, q, st, ldo, ldi, rdi, rdo, orient, incircle):
             continue
         break
     st[S_TANGENT_STEPS] += steps
-    basel = _connect(q, st, rdi ^ 1, ldi)
+    event(log, K_MERGE, NONE, q[4 * rdi], q[4 * ldi], steps)
+    basel = _connect(q, st, rdi ^ 1, ldi, log)
     if q[4 * ldi] == q[4 * ldo]:
         ldo = basel ^ 1
     if q[4 * rdi] == q[4 * rdo]:
@@ -224,9 +230,9 @@ def merge_halves(pts, q, st, ldo, ldi, rdi, rdo, orient, incircle):
         # the first edges counter-clockwise around the left end and clockwise around the
         # right end, pruned of the edges that are not Delaunay in the union
         lcand, lvalid, c0, c1, c2, c3 = _candidate(pts, q, st, q[4 * (basel ^ 1) + 1], 1,
-                                                   basel ^ 1, bo, bd, orient, incircle)
+                                                   basel ^ 1, bo, bd, orient, incircle, log)
         rcand, rvalid, d0, d1, d2, d3 = _candidate(pts, q, st, q[4 * basel + 2], 2, basel,
-                                                   bo, bd, orient, incircle)
+                                                   bo, bd, orient, incircle, log)
         n_or += c0 + d0
         n_or_x += c1 + d1
         n_in += c2 + d2
@@ -242,9 +248,12 @@ def merge_halves(pts, q, st, ldo, ldi, rdi, rdo, orient, incircle):
             n_in_x += x
             right = s > 0.0
         if right:
-            basel = _connect(q, st, rcand, basel ^ 1)
+            event(log, K_MERGE_STEP, q[4 * (rcand ^ 1)], q[4 * (rcand ^ 1)],
+                  q[4 * (basel ^ 1)], 0)
+            basel = _connect(q, st, rcand, basel ^ 1, log)
         else:
-            basel = _connect(q, st, basel ^ 1, lcand ^ 1)
+            event(log, K_MERGE_STEP, q[4 * (lcand ^ 1)], q[4 * basel], q[4 * (lcand ^ 1)], 0)
+            basel = _connect(q, st, basel ^ 1, lcand ^ 1, log)
     st[S_MERGE_STEPS] += steps
     st[S_MERGES] += 1
     st[S_ORIENT] += n_or
@@ -368,30 +377,32 @@ def _cut(pts, labels, lo, hi, axis, st, sample):
 # ---------------------------------------------------------------------------------------
 # the recursion
 @njit(cache=True, _nrt=False, inline="always")
-def _leaf(pts, labels, q, st, lo, m, axis, orient):
+def _leaf(pts, labels, q, st, lo, m, axis, orient, log=None):
     """Triangulate rows ``lo..lo+m-1`` (m = 2 or 3) after sorting them in ``axis`` order;
     returns G&S's ``(le, re)``: the counter-clockwise hull edge out of the first vertex and
     the clockwise one out of the last."""
     if _less(pts, lo + 1, lo, axis):
         _swap(pts, labels, lo, lo + 1)
     if m == 2:
-        a = _make_edge(q, st, lo, lo + 1)
+        event(log, K_LEAF, NONE, NONE, NONE, 2)
+        a = _make_edge(q, st, lo, lo + 1, log)
         return a, a ^ 1
     if _less(pts, lo + 2, lo + 1, axis):
         _swap(pts, labels, lo + 1, lo + 2)
         if _less(pts, lo + 1, lo, axis):
             _swap(pts, labels, lo, lo + 1)
-    a = _make_edge(q, st, lo, lo + 1)
-    b = _make_edge(q, st, lo + 1, lo + 2)
+    event(log, K_LEAF, NONE, NONE, NONE, 3)
+    a = _make_edge(q, st, lo, lo + 1, log)
+    b = _make_edge(q, st, lo + 1, lo + 2, log)
     _splice(q, a ^ 1, b)
     s, x = _orient_v(pts, lo, lo + 1, lo + 2, orient)
     st[S_ORIENT] += 1
     st[S_ORIENT_EXACT] += x
     if s > 0.0:
-        _connect(q, st, b, a)
+        _connect(q, st, b, a, log)
         return a, b ^ 1
     if s < 0.0:
-        c = _connect(q, st, b, a)
+        c = _connect(q, st, b, a, log)
         return c ^ 1, c
     # why: three collinear points make the chain of two edges, no triangle
     return a, b ^ 1
@@ -446,7 +457,7 @@ def _key_split(keys, lo, hi, bit):
 
 @njit(cache=True, _nrt=False, inline="always")
 def _build(pts, labels, keys, q, st, lo, hi, bit, want, frames, results, sample, orient,
-           incircle):
+           incircle, log=None):
     """Triangulate rows ``lo..hi-1`` of ``pts`` (distinct, at least two, sorted by their
     cell ``keys``, which share the bits above ``bit``) into ``q``. Returns G&S's
     ``(le, re)`` in the lexicographic order of axis ``want`` (0: x, 1: y), the parent's.
@@ -474,7 +485,7 @@ def _build(pts, labels, keys, q, st, lo, hi, bit, want, frames, results, sample,
         want = frames[f, 3]
         m = hi - lo
         if m <= LEAF:
-            le, re = _leaf(pts, labels, q, st, lo, m, want, orient)
+            le, re = _leaf(pts, labels, q, st, lo, m, want, orient, log)
             results[rp, 0] = le
             results[rp, 1] = re
             rp += 1
@@ -515,7 +526,7 @@ def _build(pts, labels, keys, q, st, lo, hi, bit, want, frames, results, sample,
         axis = 1 - (bit & 1) if bit >= 0 else -1 - bit
         rp -= 2
         le, re = merge_halves(pts, q, st, results[rp, 0], results[rp, 1],
-                              results[rp + 1, 0], results[rp + 1, 1], orient, incircle)
+                              results[rp + 1, 0], results[rp + 1, 1], orient, incircle, log)
         if want != axis:
             # the parent cuts on the other axis: find its extremes on the hull
             le, re = _hull_extremes(pts, q, st, le, want)
@@ -541,6 +552,13 @@ def build_any(pts, labels, keys, q, st, lo, hi, bit, want, frames, results, samp
     """``_build`` for any finite input (guarded filters, big integers)."""
     return _build(pts, labels, keys, q, st, lo, hi, bit, want, frames, results, sample,
                   _orient_any, _incircle_any)
+
+
+@njit(cache=True)
+def build_traced(pts, labels, keys, q, st, lo, hi, bit, want, frames, results, sample, log):
+    """``build_any`` filling the event ``log`` (see ``incremental.triangulate_traced``)."""
+    return _build(pts, labels, keys, q, st, lo, hi, bit, want, frames, results, sample,
+                  orient_call, incircle_call, log)
 
 
 @njit(cache=True, _nrt=False)
@@ -703,9 +721,10 @@ def _extract(q, nslots, e0, labels, triangles, neighbors):
     return m
 
 
-def triangulate(pts):
+def triangulate(pts, log=None):
     """Divide-and-conquer Delaunay triangulation of validated (n, 2) float64 points, in the
-    calling convention of ``triangulation._algorithm``.
+    calling convention of ``triangulation._algorithm``; ``log``: an event log to fill
+    (``tracelog``: edge records), in input rows.
 
     ``stats``: predicate calls and exact fallbacks, ``edges_created`` / ``edges_deleted``
     (their difference is the final edge count), ``merges``, ``merge_steps`` (cross edges
@@ -744,8 +763,14 @@ def triangulate(pts):
     frames = np.empty((MAX_DEPTH, 5), dtype=np.int64)
     results = np.empty((MAX_DEPTH, 2), dtype=np.int64)
     build = build_ordinary if points_are_ordinary(spts) else build_any
-    e0, _ = build(spts, labels, skeys, q, st, 0, nv, KEY_BITS - 1, 0, frames, results,
-                  np.empty((2, SAMPLE)))
+    if log is None:
+        e0, _ = build(spts, labels, skeys, q, st, 0, nv, KEY_BITS - 1, 0, frames, results,
+                      np.empty((2, SAMPLE)))
+    else:
+        e0, _ = build_traced(spts, labels, skeys, q, st, 0, nv, KEY_BITS - 1, 0, frames,
+                             results, np.empty((2, SAMPLE)), log)
+        # rows are only reordered before their edges are made: the final labels hold
+        relabel(log, labels)
     for k, name in enumerate(STAT_NAMES):
         stats[name] = int(st[2 + k])
     # a collinear chain's outer face runs along it and back: 2 (nv - 1) edges

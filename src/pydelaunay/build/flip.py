@@ -27,8 +27,11 @@ from numba import njit
 
 from ..mesh.topology import GHOST, flip, init_triangle, nxt, prv, split_triangle
 from .incremental import (ALL_COLLINEAR, OK, SINGLE_POINT, _incircle_any, _incircle_ordinary,
-                          _orient_any, _orient_ordinary, count_real, extract,
-                          points_are_ordinary)
+                          _orient_any, _orient_ordinary, count_real, extract, incircle_call,
+                          orient_call, points_are_ordinary)
+from .tracelog import (K_FLIP, K_HULL_FLIP, K_HULL_STEP, NONE, REMOVED, added, event,
+                       edge_begin, flip_end, legalize, relabel, slot)
+from .tracelog import start as log_start
 
 S_ORIENT, S_ORIENT_EXACT, S_INCIRCLE, S_INCIRCLE_EXACT, S_FLIPS, S_CREATED, S_DESTROYED, \
     S_HULL_FLIPS, S_TESTED = range(9)
@@ -113,12 +116,15 @@ def _is_ghost(tv, t):
 
 
 @njit(cache=True, inline="always")
-def _sweep_add(pts, tv, tn, ntri, p, g, stack, stats, orient):
+def _sweep_add(pts, tv, tn, ntri, p, g, stack, stats, orient, log=None):
     """Connect ``p`` to every hull edge it sees, starting from ghost ``g`` (seen, unchecked).
     Returns ``(ntri, ghost)``: the slot count and a ghost incident to ``p``."""
     t1 = ntri
     t2 = ntri + 1
+    event(log, K_HULL_STEP, p, NONE, NONE, 0)
+    slot(log, REMOVED, tv, g)
     split_triangle(tv, tn, g, p, t1, t2)
+    added(log, tv, g, t1, t2, -1)
     ntri += 2
     stats[S_CREATED] += 3
     stats[S_DESTROYED] += 1
@@ -138,7 +144,9 @@ def _sweep_add(pts, tv, tn, ntri, p, g, stack, stats, orient):
         if not _is_ghost(tv, u):
             continue
         if _ghost_seen(tv, u, pts, px, py, stats, orient):
+            edge_begin(log, K_HULL_FLIP, p, tv, tn, c)
             j2 = flip(tv, tn, c)
+            flip_end(log, tv, c, j2)
             stats[S_HULL_FLIPS] += 1
             stats[S_CREATED] += 2
             stats[S_DESTROYED] += 2
@@ -178,7 +186,7 @@ def _ghost_at(tv, tn, t, v):
 
 
 @njit(cache=True, inline="always")
-def _lexicographic(pts, tv, tn, stack, stats, orient):
+def _lexicographic(pts, tv, tn, stack, stats, orient, log=None):
     """The lexicographic triangulation of the sorted distinct ``pts`` (Figure 2.1), closed by
     ghosts. Returns ``(status, ntri)``; status -1 is an internal error (cannot happen)."""
     n = pts.shape[0]
@@ -201,6 +209,7 @@ def _lexicographic(pts, tv, tn, stack, stats, orient):
         ntri = init_triangle(tv, tn, 0, 1, k)
     else:
         ntri = init_triangle(tv, tn, 1, 0, k)
+    log_start(log, tv, ntri)
     stats[S_CREATED] += 4
     # slot 0 keeps the first triangle: the sweep only splits and flips ghosts
     g = _ghost_at(tv, tn, 0, 1)
@@ -218,7 +227,7 @@ def _lexicographic(pts, tv, tn, stack, stats, orient):
         h = _seen_ghost_at(tv, tn, g, v, pts, pts[p, 0], pts[p, 1], stats, orient)
         if h < 0:
             return -1, ntri
-        ntri, g = _sweep_add(pts, tv, tn, ntri, p, h, stack, stats, orient)
+        ntri, g = _sweep_add(pts, tv, tn, ntri, p, h, stack, stats, orient, log)
     return OK, ntri
 
 
@@ -234,7 +243,7 @@ def _push(tn, tv, c, stack, sp, queued):
 
 
 @njit(cache=True, inline="always")
-def _lawson(pts, tv, tn, ntri, stack, queued, stats, incircle):
+def _lawson(pts, tv, tn, ntri, stack, queued, stats, incircle, log=None):
     """Flip illegal edges of the ghost-closed triangulation until none is left."""
     sp = 0
     for t in range(ntri):
@@ -268,9 +277,12 @@ def _lawson(pts, tv, tn, ntri, stack, queued, stats, incircle):
         n_incircle += 1
         n_exact += ex
         tested += 1
+        legalize(log, NONE, tv, c, s > 0.0)
         if s > 0.0:
             # t = (a, b, d) with a at k, u = (d, x, a): the four outer edges may be illegal
+            edge_begin(log, K_FLIP, NONE, tv, tn, c)
             j2 = flip(tv, tn, c)
+            flip_end(log, tv, c, j2)
             flips += 1
             sp = _push(tn, tv, c, stack, sp, queued)               # b-d
             sp = _push(tn, tv, 4 * t + prv(k), stack, sp, queued)  # a-b
@@ -306,6 +318,15 @@ def triangulate_any(pts, tv, tn, stack, queued, stats):
 
 
 @njit(cache=True)
+def triangulate_traced(pts, tv, tn, stack, queued, stats, log):
+    """``triangulate_any`` filling the event ``log`` (see ``incremental.triangulate_traced``)."""
+    status, ntri = _lexicographic(pts, tv, tn, stack, stats, orient_call, log)
+    if status == OK:
+        _lawson(pts, tv, tn, ntri, stack, queued, stats, incircle_call, log)
+    return status, ntri
+
+
+@njit(cache=True)
 def _sweep_only(pts, tv, tn, stack, stats):
     return _lexicographic(pts, tv, tn, stack, stats, _orient_any)
 
@@ -334,14 +355,15 @@ def public_arrays(tv, tn, ntri, labels):
     return triangles, neighbors, hull
 
 
-def triangulate(pts):
+def triangulate(pts, log=None):
     """Delaunay triangulation by Lawson's flips from the lexicographic triangulation.
 
     The calling convention of the build modules (see ``triangulation._algorithm``): ``pts``
     validated (n, 2) float64; returns ``(status, triangles, neighbors, hull, dup_rows,
     stats)`` in input rows. ``stats`` adds ``sweep_flips`` (ghost flips of the sweep, which
     attach the new point to the hull edges it sees) and ``edges_tested`` to the common
-    counters; ``flips`` counts Lawson's flips only.
+    counters; ``flips`` counts Lawson's flips only. ``log``: an event log to fill
+    (``tracelog``), in input rows.
     """
     spts, labels, dup_rows = sorted_distinct(pts)
     m = spts.shape[0]
@@ -352,7 +374,11 @@ def triangulate(pts):
     queued = np.zeros(4 * cap, dtype=np.uint8)
     counters = np.zeros(len(STAT_NAMES), dtype=np.int64)
     build = triangulate_ordinary if points_are_ordinary(spts) else triangulate_any
-    status, ntri = build(spts, tv, tn, stack, queued, counters)
+    if log is None:
+        status, ntri = build(spts, tv, tn, stack, queued, counters)
+    else:
+        status, ntri = triangulate_traced(spts, tv, tn, stack, queued, counters, log)
+        relabel(log, labels)
     if status < 0:
         raise RuntimeError("internal error: the sweep found no hull edge seen from a point")
     stats = {name: int(v) for name, v in zip(STAT_NAMES, counters)}

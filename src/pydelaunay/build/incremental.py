@@ -22,6 +22,10 @@ from ..predicates import (incircle_filtered, incircle_filtered_unguarded, incirc
                           incircle_perturbed_in_range, orient2d_exact, orient2d_exact_in_range,
                           orient2d_filtered, orient2d_filtered_unguarded,
                           points_in_expansion_range)
+from .tracelog import (K_DUPLICATE, K_FLIP, K_LOCATE, K_SPLIT_EDGE, NONE, TOUCHED, added,
+                       edge_begin, event, flip_end, legalize, relabel, slot,
+                       split_triangle_begin)
+from .tracelog import start as log_start
 
 # kernel status codes
 OK = 0
@@ -97,14 +101,14 @@ def points_are_ordinary(pts):
 
 
 @njit(cache=True, _nrt=False, inline="always")
-def _locate(pts, tv, tn, start, p, stats, orient):
+def _locate(pts, tv, tn, start, p, stats, orient, log=None):
     """Walk from real triangle ``start`` towards ``p``.
 
     Returns ``(t, zeros, where)``: the triangle reached and how ``p`` sits in it.
     ``zeros == -1``: ``t`` is a ghost, ``p`` strictly outside its hull edge. Otherwise ``t`` is
     real and contains ``p`` in its closure; ``zeros`` counts the edges whose line holds ``p``
     and ``where`` is the corner opposite the one such edge (zeros == 1) or the corner at the
-    vertex ``p`` coincides with (zeros == 2).
+    vertex ``p`` coincides with (zeros == 2). ``log``: see ``tracelog``.
     """
     px = pts[p, 0]
     py = pts[p, 1]
@@ -181,6 +185,8 @@ def _locate(pts, tv, tn, start, p, stats, orient):
     stats[S_STEPS] += steps
     stats[S_ORIENT] += calls
     stats[S_ORIENT_EXACT] += exact
+    event(log, K_LOCATE, p, NONE, NONE, steps)
+    slot(log, TOUCHED, tv, t)
     return t, zeros, where
 
 
@@ -194,25 +200,29 @@ def _real_of_split(tv, t, t1, t2):
 
 
 @njit(cache=True, _nrt=False, inline="always")
-def insert_vertex(pts, tv, tn, ntri, p, start, stack, stats, dup_of, orient, incircle):
+def insert_vertex(pts, tv, tn, ntri, p, start, stack, stats, dup_of, orient, incircle,
+                  log=None):
     """Insert vertex ``p`` into a Delaunay triangulation, keeping it Delaunay.
 
     ``ntri`` slots are in use and at least two more are free; ``stack`` holds at least the
     final degree of ``p`` plus four entries (both unchecked). Returns ``(ntri, start)``: the
     new slot count and a real triangle incident to ``p`` (or, when ``p`` duplicates a vertex,
-    recorded in ``dup_of[p]``, a triangle at that vertex).
+    recorded in ``dup_of[p]``, a triangle at that vertex). ``log``: see ``tracelog``.
     """
-    t, zeros, where = _locate(pts, tv, tn, start, p, stats, orient)
+    t, zeros, where = _locate(pts, tv, tn, start, p, stats, orient, log)
     if zeros == 2:
         dup_of[p] = tv[4 * t + where]
         stats[S_DUPLICATES] += 1
+        event(log, K_DUPLICATE, p, dup_of[p], NONE, 0)
         return ntri, t
     if zeros == 1:
         c = 4 * t + where
         u = tn[c] >> 2
         t3 = ntri
         t4 = ntri + 1
+        edge_begin(log, K_SPLIT_EDGE, p, tv, tn, c)
         split_edge(tv, tn, c, p, t3, t4)
+        added(log, tv, t, t3, u, t4)
         ntri += 2
         created = 4
         stack[0] = 4 * t + 2
@@ -224,7 +234,9 @@ def insert_vertex(pts, tv, tn, ntri, p, start, stack, stats, dup_of, orient, inc
     else:
         t1 = ntri
         t2 = ntri + 1
+        split_triangle_begin(log, p, tv, t)
         split_triangle(tv, tn, t, p, t1, t2)
+        added(log, tv, t, t1, t2, -1)
         ntri += 2
         created = 3
         stack[0] = 4 * t + 2
@@ -266,8 +278,11 @@ def insert_vertex(pts, tv, tn, ntri, p, start, stack, stats, dup_of, orient, inc
                             pts[d, 0], pts[d, 1], px, py)
             n_incircle += 1
             n_incircle_exact += e
+        legalize(log, p, tv, c, s > 0.0)
         if s > 0.0:
+            edge_begin(log, K_FLIP, p, tv, tn, c)
             j2 = flip(tv, tn, c)
+            flip_end(log, tv, c, j2)
             flips += 1
             stack[sp] = c
             stack[sp + 1] = j2
@@ -306,7 +321,7 @@ def _first_triangle(pts, stats, orient):
     return ALL_COLLINEAR, 0, p1, 0
 
 
-def build_internal(pts, capacity=None):
+def build_internal(pts, capacity=None, log=None):
     """Delaunay triangulation of ``pts`` (finite float64 (n, 2), inserted in row order) in the
     internal ghost-closed arrays, for the layers that go on changing it (constrained
     triangulation, refinement).
@@ -317,7 +332,8 @@ def build_internal(pts, capacity=None):
     slots in use, ``dup_of[i]`` the row that row ``i`` coincides with, or -1, and the
     counters (``STAT_NAMES``). The big arrays are allocated here by numpy, which asks the
     kernel for transparent huge pages (numba's allocator does not): that saves tens of
-    thousands of page faults at a million points.
+    thousands of page faults at a million points. ``log``: an event log to fill (see
+    ``tracelog``), in rows of ``pts``.
     """
     n = pts.shape[0]
     capacity = n if capacity is None else max(capacity, n)
@@ -331,18 +347,24 @@ def build_internal(pts, capacity=None):
     stats = np.zeros(len(STAT_NAMES), dtype=np.int64)
     dup_of = np.full(n, -1, dtype=np.int32)
     build = triangulate_ordinary if points_are_ordinary(pts) else triangulate_any
-    status, ntri = build(pts, tv, tn, stack, stats, dup_of)
+    if log is None:
+        status, ntri = build(pts, tv, tn, stack, stats, dup_of)
+    else:
+        status, ntri = triangulate_traced(pts, tv, tn, stack, stats, dup_of, log)
     return status, tv, tn, ntri, dup_of, stats
 
 
-def triangulate_sorted(pts, labels):
+def triangulate_sorted(pts, labels, log=None):
     """Delaunay triangulation of ``pts`` (finite float64 (n, 2), inserted in row order).
 
     Returns ``(status, triangles, neighbors, hull, dup_of, stats)``: the public arrays with
     vertices relabelled by ``labels`` (row -> input row; see ``extract``) and ``dup_of[i]`` the
-    row that row ``i`` coincides with, or -1.
+    row that row ``i`` coincides with, or -1. ``log``: an event log to fill (see
+    ``tracelog``), relabelled by ``labels``.
     """
-    status, tv, tn, ntri, dup_of, stats = build_internal(pts)
+    status, tv, tn, ntri, dup_of, stats = build_internal(pts, log=log)
+    if log is not None:
+        relabel(log, labels)
     if status != OK:
         return status, None, None, None, dup_of, stats
     m = count_real(tv, ntri)
@@ -390,6 +412,38 @@ def triangulate_any(pts, tv, tn, stack, stats, dup_of):
         ntri, start = insert_vertex(pts, tv, tn, ntri, p, start, stack, stats, dup_of,
                                     _orient_any, _incircle_any)
     return OK, ntri
+
+
+# Tracing (``tracelog``) is for small inputs: its entry points call the predicates below
+# instead of inlining them, so that the traced build of every algorithm compiles only its
+# own control flow (the predicates compile once, for all of them).
+@njit(cache=True)
+def orient_call(ax, ay, bx, by, cx, cy):
+    """``_orient_any`` as a called function (for the traced entry points)."""
+    return _orient_any(ax, ay, bx, by, cx, cy)
+
+
+@njit(cache=True)
+def incircle_call(ax, ay, bx, by, cx, cy, dx, dy):
+    """``_incircle_any`` as a called function (for the traced entry points)."""
+    return _incircle_any(ax, ay, bx, by, cx, cy, dx, dy)
+
+
+@njit(cache=True)
+def triangulate_traced(pts, tv, tn, stack, stats, dup_of, log):
+    """``triangulate_any`` filling the event ``log`` (see ``tracelog``)."""
+    status, a, b, c = _first_triangle(pts, stats, orient_call)
+    if status == OK:
+        ntri = init_triangle(tv, tn, a, b, c)
+        log_start(log, tv, ntri)
+        stats[S_CREATED] += 4
+        start = 0
+        for p in range(1, pts.shape[0]):
+            if p != a and p != b and p != c:
+                ntri, start = insert_vertex(pts, tv, tn, ntri, p, start, stack, stats,
+                                            dup_of, orient_call, incircle_call, log)
+        return status, ntri
+    return status, 0
 
 
 @njit(cache=True)

@@ -35,8 +35,10 @@ from numba import njit
 from ..mesh.topology import GHOST, init_triangle, link
 from .flip import ghost_edge, public_arrays, sorted_distinct
 from .incremental import (ALL_COLLINEAR, OK, SINGLE_POINT, _first_triangle, _incircle_any,
-                          _incircle_ordinary, _orient_any, _orient_ordinary,
-                          points_are_ordinary)
+                          _incircle_ordinary, _orient_any, _orient_ordinary, incircle_call,
+                          orient_call, points_are_ordinary)
+from .tracelog import ADDED, K_FACET, NONE, REMOVED, event, relabel, slot, slots
+from .tracelog import start as log_start
 from .order import gather_rows, insertion_order
 
 NO_NEW_FACET = -1        # status: a conflict point saw no new facet (cannot happen)
@@ -86,7 +88,7 @@ def _count(stats, kind, exact):
 
 
 @njit(cache=True, inline="always")
-def _insert(pts, tv, tn, ntri, p, work, stats, orient, incircle):
+def _insert(pts, tv, tn, ntri, p, work, stats, orient, incircle, log=None):
     """Add point ``p`` (in the list of a facet it sees) to the hull. Returns the new slot
     count, or NO_NEW_FACET."""
     head, nextp, home, mark, cavity, bd_a, bd_b, bd_out, moving, start_at = work
@@ -132,6 +134,8 @@ def _insert(pts, tv, tn, ntri, p, work, stats, orient, incircle):
                 nm += 1
             q = nextp[q]
     home[p] = -1
+    event(log, K_FACET, p, NONE, NONE, nm)
+    slots(log, REMOVED, tv, cavity, nc)
     # the cone from p over the horizon: nb = nc + 2 new facets (a, b, p), p at corner 2
     ghost_start = -1
     for j in range(nb):
@@ -158,6 +162,7 @@ def _insert(pts, tv, tn, ntri, p, work, stats, orient, incircle):
         # the new facet starting at b shares the edge (b, p): its corner 1 faces it
         m_ = ghost_start if b == GHOST else start_at[b]
         link(tn, 4 * n_, 4 * m_ + 1)
+        slot(log, ADDED, tv, n_)
     stats[S_CREATED] += nb
     stats[S_DESTROYED] += nc
     # hand each conflict point to a new facet it sees; consecutive points of a list are
@@ -192,7 +197,7 @@ def _insert(pts, tv, tn, ntri, p, work, stats, orient, incircle):
 
 
 @njit(cache=True, inline="always")
-def _hull(pts, tv, tn, work, stats, orient, incircle):
+def _hull(pts, tv, tn, work, stats, orient, incircle, log=None):
     """The lower hull of the lifted ``pts`` (distinct, in insertion order), closed by
     vertical facets. Returns ``(status, ntri)``."""
     head, nextp, home, mark, cavity, bd_a, bd_b, bd_out, moving, start_at = work
@@ -201,6 +206,7 @@ def _hull(pts, tv, tn, work, stats, orient, incircle):
     if status != OK:
         return status, 0
     ntri = init_triangle(tv, tn, a, b, c)
+    log_start(log, tv, ntri)
     stats[S_CREATED] += 4
     stats[S_LOWER] += 1
     stats[S_VERTICAL] += 3
@@ -222,7 +228,7 @@ def _hull(pts, tv, tn, work, stats, orient, incircle):
     for p in range(n):
         if p == a or p == b or p == c:
             continue
-        ntri = _insert(pts, tv, tn, ntri, p, work, stats, orient, incircle)
+        ntri = _insert(pts, tv, tn, ntri, p, work, stats, orient, incircle, log)
         if ntri < 0:
             return NO_NEW_FACET, 0
     return OK, ntri
@@ -243,10 +249,17 @@ def hull_any(pts, tv, tn, work, stats):
     return _hull(pts, tv, tn, work, stats, _orient_any, _incircle_any)
 
 
-def lower_hull(spts):
+@njit(cache=True)
+def hull_traced(pts, tv, tn, work, stats, log):
+    """``hull_any`` filling the event ``log`` (see ``incremental.triangulate_traced``)."""
+    return _hull(pts, tv, tn, work, stats, orient_call, incircle_call, log)
+
+
+def lower_hull(spts, log=None):
     """The ghost-closed lower hull of the lifted distinct points ``spts``, inserted in row
     order. Returns ``(status, tv, tn, ntri, counters)`` (``counters`` in ``STAT_NAMES``
-    order); the result does not depend on the order, only the counters do."""
+    order); the result does not depend on the order, only the counters do. ``log``: an
+    event log to fill (``tracelog``), in rows of ``spts``."""
     m = spts.shape[0]
     cap = max(2 * m, 4)          # 2 (m + 1) - 4 facets at the end, never more before
     tv = np.empty(4 * cap, dtype=np.int32)
@@ -258,25 +271,31 @@ def lower_hull(spts):
             np.empty(m, i32), np.empty(m, i32))
     counters = np.zeros(len(STAT_NAMES), dtype=np.int64)
     build = hull_ordinary if points_are_ordinary(spts) else hull_any
-    status, ntri = build(spts, tv, tn, work, counters)
+    if log is None:
+        status, ntri = build(spts, tv, tn, work, counters)
+    else:
+        status, ntri = hull_traced(spts, tv, tn, work, counters, log)
     if status == NO_NEW_FACET:
         raise RuntimeError("internal error: a conflict point saw no new facet")
     return status, tv, tn, ntri, counters
 
 
-def triangulate(pts):
+def triangulate(pts, log=None):
     """Delaunay triangulation as the lower convex hull of the lifted points.
 
     The calling convention of the build modules (see ``triangulation._algorithm``). ``stats``
     counts every facet in ``triangles_created`` / ``triangles_destroyed`` and adds
     ``facets_created`` (lower facets: triangles), ``vertical_facets_created`` (facets through
     the point at infinity: hull edges), ``conflict_updates`` (points handed to a new facet)
-    and ``conflict_tests`` (the predicate calls spent on finding those facets).
+    and ``conflict_tests`` (the predicate calls spent on finding those facets). ``log``: an
+    event log to fill (``tracelog``), in input rows.
     """
     dpts, dlabels, dup_rows = sorted_distinct(pts)
     m = dpts.shape[0]
     order = insertion_order(dpts)
-    status, tv, tn, ntri, counters = lower_hull(gather_rows(dpts, order))
+    status, tv, tn, ntri, counters = lower_hull(gather_rows(dpts, order), log)
+    if log is not None:
+        relabel(log, dlabels[order])
     stats = {name: int(v) for name, v in zip(STAT_NAMES, counters)}
     stats.update(flips=0, duplicates=int(pts.shape[0] - m))
     if status != OK:

@@ -37,8 +37,11 @@ from ..mesh.topology import GHOST, flip, init_triangle, link, nxt, prv
 from .incremental import (ALL_COLLINEAR, OK, S_CREATED, S_DUPLICATES, S_FLIPS, S_INCIRCLE,
                           S_INCIRCLE_EXACT, S_ORIENT, S_ORIENT_EXACT, SINGLE_POINT,
                           STAT_NAMES as _INC_NAMES, _incircle_any, _incircle_ordinary,
-                          _orient_any, _orient_ordinary, count_real, extract,
-                          insert_vertex, points_are_ordinary)
+                          _orient_any, _orient_ordinary, count_real, extract, incircle_call,
+                          insert_vertex, orient_call, points_are_ordinary)
+from .tracelog import (ADDED, K_DUPLICATE, K_FLIP, NONE, REMOVED, edge_begin, event,
+                       flip_end, hull_chain, legalize, relabel, slot)
+from .tracelog import start as log_start
 from .divide_conquer import sort_key_runs
 from .order import gather_rows
 
@@ -217,7 +220,7 @@ def _seen_end(pts, ring, v, px, py, side, orient):
 
 
 @njit(cache=True, inline="always")
-def _join(pts, tv, tn, ntri, p, a, b, hull_next, hull_ghost, stack, incircle):
+def _join(pts, tv, tn, ntri, p, a, b, hull_next, hull_ghost, stack, incircle, log=None):
     """Join ``p`` to the hull edges it sees, ``a -> ... -> b`` (at least one), and legalize.
 
     Each ghost outside a seen edge becomes the real triangle with ``p`` in the ghost's
@@ -228,6 +231,7 @@ def _join(pts, tv, tn, ntri, p, a, b, hull_next, hull_ghost, stack, incircle):
     ga = ntri
     gb = ntri + 1
     sp = 0
+    hull_chain(log, REMOVED, p, tv, hull_ghost, hull_next, a, b)
     u = a
     while u != b:
         g = hull_ghost[u]
@@ -261,6 +265,9 @@ def _join(pts, tv, tn, ntri, p, a, b, hull_next, hull_ghost, stack, incircle):
     link(tn, 4 * ga + 1, 4 * gb)        # GHOST-p
     link(tn, 4 * gb + 2, cb)            # b-p
     link(tn, 4 * gb + 1, outer_b)       # GHOST-b
+    hull_chain(log, ADDED, p, tv, hull_ghost, hull_next, a, b)
+    slot(log, ADDED, tv, ga)
+    slot(log, ADDED, tv, gb)
     px = pts[p, 0]
     py = pts[p, 1]
     flips = 0
@@ -281,8 +288,11 @@ def _join(pts, tv, tn, ntri, p, a, b, hull_next, hull_ghost, stack, incircle):
                         px, py)
         calls += 1
         exact += e
+        legalize(log, p, tv, c, s > 0.0)
         if s > 0.0:
+            edge_begin(log, K_FLIP, p, tv, tn, c)
             j2 = flip(tv, tn, c)
+            flip_end(log, tv, c, j2)
             flips += 1
             stack[sp] = c
             stack[sp + 1] = j2
@@ -292,13 +302,14 @@ def _join(pts, tv, tn, ntri, p, a, b, hull_next, hull_ghost, stack, incircle):
 
 @njit(cache=True, inline="always")
 def _sweep(pts, scale, cx, cy, tv, tn, stack, stats, dup_of, hull_next, hull_prev,
-           hull_ghost, table, orient, incircle):
+           hull_ghost, table, orient, incircle, log=None):
     """Insert rows 3.. of ``pts`` (rows 0-2: the seed, counter-clockwise; the rest by
     distance from the centre ``(cx, cy)``, in the scaled coordinates) into the seed
     triangle. Returns the number of triangle slots used."""
     n = pts.shape[0]
     size = table.shape[0]
     ntri = init_triangle(tv, tn, 0, 1, 2)
+    log_start(log, tv, ntri)
     stats[S_CREATED] += 4
     for v in range(n):
         hull_next[v] = -1
@@ -332,6 +343,7 @@ def _sweep(pts, scale, cx, cy, tv, tn, stack, stats, dup_of, hull_next, hull_pre
             r = dup_of[p - 1]
             dup_of[p] = r if r >= 0 else p - 1
             stats[S_DUPLICATES] += 1
+            event(log, K_DUPLICATE, p, dup_of[p], NONE, 0)
             continue
         key = _hash_key(px * scale, py * scale, cx, cy, size)
         v = anchor
@@ -374,7 +386,7 @@ def _sweep(pts, scale, cx, cy, tv, tn, stack, stats, dup_of, hull_next, hull_pre
             n_or += c
             n_or_x += x
             f, c, x = _join(pts, tv, tn, ntri, p, a, b, hull_next, hull_ghost, stack,
-                            incircle)
+                            incircle, log)
             g1 = ntri
             g2 = ntri + 1
             ntri += 2
@@ -393,7 +405,7 @@ def _sweep(pts, scale, cx, cy, tv, tn, stack, stats, dup_of, hull_next, hull_pre
             g = hull_ghost[e]
             kg = 0 if tv[4 * g] == GHOST else (1 if tv[4 * g + 1] == GHOST else 2)
             ntri, t = insert_vertex(pts, tv, tn, ntri, p, tn[4 * g + kg] >> 2, stack,
-                                    stats, dup_of, orient, incircle)
+                                    stats, dup_of, orient, incircle, log)
             if dup_of[p] >= 0:
                 continue
             g1, a, g2, b = _hull_ghosts(tv, tn, t, p)
@@ -447,6 +459,14 @@ def sweep_any(pts, scale, cx, cy, tv, tn, stack, stats, dup_of, hull_next, hull_
 
 
 @njit(cache=True)
+def sweep_traced(pts, scale, cx, cy, tv, tn, stack, stats, dup_of, hull_next, hull_prev,
+                 hull_ghost, table, log):
+    """``sweep_any`` filling the event ``log`` (see ``incremental.triangulate_traced``)."""
+    return _sweep(pts, scale, cx, cy, tv, tn, stack, stats, dup_of, hull_next, hull_prev,
+                  hull_ghost, table, orient_call, incircle_call, log)
+
+
+@njit(cache=True)
 def _seed_ordinary(pts, scale, cx, cy):
     return _seed(pts, scale, cx, cy, _orient_ordinary)
 
@@ -456,9 +476,10 @@ def _seed_any(pts, scale, cx, cy):
     return _seed(pts, scale, cx, cy, _orient_any)
 
 
-def triangulate(pts):
+def triangulate(pts, log=None):
     """Sweep-hull Delaunay triangulation of validated (n, 2) float64 points, in the calling
-    convention of ``triangulation._algorithm``.
+    convention of ``triangulation._algorithm``; ``log``: an event log to fill
+    (``tracelog``), in input rows.
 
     ``stats``: the default's counters (``flips``: Lawson flips; ``walk_steps``: the
     fallback walks' steps; ``triangles_created``: four for the seed, per point one per
@@ -509,8 +530,13 @@ def triangulate(pts):
     hull_ghost = np.empty(n, dtype=np.int32)
     table = np.empty(max(int(math.ceil(math.sqrt(n))), 1), dtype=np.int32)
     sweep = sweep_ordinary if ordinary else sweep_any
-    ntri = sweep(spts, scale, cx, cy, tv, tn, stack, stats_arr, dup_of, hull_next, hull_prev,
-                 hull_ghost, table)
+    if log is None:
+        ntri = sweep(spts, scale, cx, cy, tv, tn, stack, stats_arr, dup_of, hull_next,
+                     hull_prev, hull_ghost, table)
+    else:
+        ntri = sweep_traced(spts, scale, cx, cy, tv, tn, stack, stats_arr, dup_of, hull_next,
+                            hull_prev, hull_ghost, table, log)
+        relabel(log, order)
     del stack, hull_next, hull_prev, hull_ghost
     m = count_real(tv, ntri)
     triangles = np.empty((m, 3), dtype=np.int32)

@@ -1,0 +1,300 @@
+"""Divide-and-conquer Delaunay triangulation on two threads (issue 3, item 5).
+
+The recursion of ``divide_conquer.py`` (L. Guibas, J. Stolfi, ACM TOG 4(2), 1985, section
+8, with R. Dwyer's alternating cuts, Algorithmica 2, 1987) splits at its root into two
+subproblems that share nothing until the final merge: the rows on either side of the
+root's cut, each triangulated into its own range of edge slots. Here the two sides run on
+two Python threads in numba kernels compiled with ``nogil=True``, so they really run at
+once; the merge along the cut (the rising bubble, O(sqrt n) steps on uniform points) runs
+after both, on the calling thread. Everything else that is linear in n is split too:
+
+1. the cell keys of each half of the rows, and their minimum and maximum, which give the
+   root's cut without sorting: the highest bit in which any two keys differ is the highest
+   bit of ``min ^ max``, and every key below ``(min >> bit | 1) << bit`` is on the left;
+2. per side (one thread each): the side's rows in input order, their radix sort by key,
+   the gather, the (x, y) order of runs of equal keys and the removal of duplicates (equal
+   points have equal keys, so they are on one side), then ``_build`` on the side's rows;
+3. the extraction of the public arrays in two halves of the edge slots: a triangle belongs
+   to its smallest directed edge (so each is written by exactly one thread); the left half
+   numbers its triangles upwards from 0 and the right half downwards from m - 1, so no
+   thread waits for the other's count; a second pass over the slots, again in two halves,
+   writes each neighbour entry once from the corners the first pass left in ``q[4e + 3]``.
+
+The layout (which rows and slots each side gets, the split of the slots for the
+extraction) depends only on the input, never on the number of threads: ``workers=1`` runs
+the same steps one after the other and returns the same arrays. The left side's rows are
+``0 .. nL - 1`` and the right side's ``nL .. n - 1`` (nL: rows, duplicates included, left
+of the cut), each side's distinct points first, so the rows a side freed by dropping
+duplicates stay unused; the right side's edge slots start at ``3 nL + 3`` (a side of k
+points holds at most 3k edges at once, see ``divide_conquer.py``) and the slots between the
+left side's last and that start are cleared before the extraction. The result is the
+triangulation of ``divide_conquer.triangulate`` (same cuts below the root, same tie-breaks):
+the same triangles and hull, numbered differently.
+
+Where the root is not a cut by keys with at least two distinct points per side (all
+points in one finest cell, one point alone beyond the cut) the sequential build runs.
+"""
+from concurrent.futures import ThreadPoolExecutor
+
+import numpy as np
+from numba import njit
+
+from . import divide_conquer as dc
+from .incremental import ALL_COLLINEAR, OK, points_are_ordinary
+from .order import radix_argsort
+
+# below this many points one thread is faster (thread start-up and the split passes cost
+# about as much as they save; measured with benchmarks/bench_parallel.py)
+PARALLEL_MIN = 50_000
+PIECES = 2
+
+
+# ---------------------------------------------------------------------------------------
+# kernels, each run on one thread with the GIL released
+@njit(cache=True, nogil=True)
+def _keys_part(pts, lo, hi, xmin, xmax, ymin, ymax, keys):
+    """Cell keys of rows ``lo..hi-1`` (``divide_conquer._cell_keys`` on the whole set's
+    bounds); returns their minimum and maximum."""
+    dc._cell_keys(pts[lo:hi], xmin, xmax, ymin, ymax, keys[lo:hi])
+    kmin = keys[lo]
+    kmax = keys[lo]
+    for i in range(lo + 1, hi):
+        kmin = min(kmin, keys[i])
+        kmax = max(kmax, keys[i])
+    return kmin, kmax
+
+
+@njit(cache=True, nogil=True)
+def _ordinary(pts):
+    return points_are_ordinary(pts)
+
+
+@njit(cache=True, nogil=True)
+def _prepare_side(pts, keys, below, side, start, count, spts, labels, skeys, dup_rows):
+    """Rows ``start .. start + count - 1`` of ``spts`` / ``labels`` / ``skeys`` receive the
+    points of one side of the root's cut (side 0: key < ``below``, 1: the others), sorted as
+    ``divide_conquer.triangulate`` sorts them (stable by key, then (x, y) within a key) and
+    with duplicates dropped (recorded in ``dup_rows``). Returns the side's distinct count:
+    they are the first rows of its range."""
+    n = keys.shape[0]
+    rows = np.empty(count, dtype=np.int64)
+    k = np.empty(count, dtype=np.uint32)
+    j = 0
+    for i in range(n):
+        if (keys[i] >= below) == (side == 1):
+            rows[j] = i
+            k[j] = keys[i]
+            j += 1
+    perm = radix_argsort(k, dc.KEY_BITS, np.empty(count, dtype=np.int64),
+                         np.empty(count, dtype=np.uint32), np.empty(count, dtype=np.int64))
+    for a in range(count):
+        perm[a] = rows[perm[a]]
+    p = spts[start:start + count]
+    lab = labels[start:start + count]
+    sk = skeys[start:start + count]
+    dc._gather(pts, perm, keys, p, lab, sk)
+    within = np.arange(count)
+    if dc.sort_key_runs(p, sk, within, 0):
+        # why: points sharing a cell, in (x, y) order so that equal points are adjacent
+        p[:] = p[within]
+        lab[:] = lab[within]
+    return dc._drop_duplicates(p, lab, sk, dup_rows)
+
+
+@njit(cache=True, nogil=True)
+def side_ordinary(pts, keys, below, side, start, count, spts, labels, skeys, dup_rows, q, st,
+                  bit, axis, frames, results, sample):
+    """One side of the root: ``_prepare_side`` then, when it has two distinct points,
+    ``divide_conquer.build_ordinary`` on its rows (precondition: ``points_are_ordinary``).
+    Returns (distinct count, le, re)."""
+    nv = _prepare_side(pts, keys, below, side, start, count, spts, labels, skeys, dup_rows)
+    if nv < 2:
+        return nv, -1, -1
+    le, re = dc.build_ordinary(spts, labels, skeys, q, st, start, start + nv, bit, axis,
+                               frames, results, sample)
+    return nv, le, re
+
+
+@njit(cache=True, nogil=True)
+def side_any(pts, keys, below, side, start, count, spts, labels, skeys, dup_rows, q, st,
+             bit, axis, frames, results, sample):
+    """``side_ordinary`` with ``divide_conquer.build_any`` (any finite input)."""
+    nv = _prepare_side(pts, keys, below, side, start, count, spts, labels, skeys, dup_rows)
+    if nv < 2:
+        return nv, -1, -1
+    le, re = dc.build_any(spts, labels, skeys, q, st, start, start + nv, bit, axis, frames,
+                          results, sample)
+    return nv, le, re
+
+
+@njit(cache=True, nogil=True, _nrt=False)
+def _mark_outer(q, e0):
+    """``q[4e + 3] = -1`` on every edge of the outer face (left of ``e0 ^ 1``)."""
+    e = e0 ^ 1
+    while q[4 * e + 3] != -1:
+        q[4 * e + 3] = -1
+        e = q[4 * (e ^ 1) + 2]
+
+
+@njit(cache=True, nogil=True, _nrt=False)
+def _number_part(q, lo, hi, labels, triangles, first, step):
+    """Write the triangles owned by directed edges ``lo..hi-1`` (a triangle's owner is its
+    smallest edge) as rows ``first, first + step, ...`` of ``triangles``, and each of their
+    edges' corner ``4t + k`` (the edge is opposite corner k) into ``q[4e + 3]``. Returns the
+    count, or -1 when it would leave the array (an inconsistent edge structure).
+
+    Runs concurrently with the other half: it writes only the corners of its own
+    triangles; an edge whose corner the other thread has written already is skipped, and
+    one it has not reached yet is not the smallest of its triangle either way."""
+    m = triangles.shape[0]
+    t = first
+    got = 0
+    for e in range(lo, hi):
+        if q[4 * e] < 0 or q[4 * e + 3] != -2:
+            continue           # a deleted slot, the outer face or a numbered triangle
+        e1 = q[4 * (e ^ 1) + 2]                                   # Lnext
+        e2 = q[4 * (e1 ^ 1) + 2]
+        if e1 < e or e2 < e:
+            continue
+        if t < 0 or t >= m:
+            return -1
+        triangles[t, 0] = labels[q[4 * e]]
+        triangles[t, 1] = labels[q[4 * e1]]
+        triangles[t, 2] = labels[q[4 * e2]]
+        # e = v0 -> v1 is opposite corner 2, e1 opposite 0, e2 opposite 1
+        q[4 * e1 + 3] = 4 * t
+        q[4 * e2 + 3] = 4 * t + 1
+        q[4 * e + 3] = 4 * t + 2
+        t += step
+        got += 1
+    return got
+
+
+@njit(cache=True, nogil=True, _nrt=False)
+def _link_part(q, lo, hi, neighbors):
+    """``neighbors`` entries of the corners of directed edges ``lo..hi-1``: the triangle of
+    the reverse edge, -1 on the hull. Each entry has exactly one edge."""
+    for x in range(lo, hi):
+        c = q[4 * x + 3]
+        if c < 0 or q[4 * x] < 0:
+            continue
+        d = q[4 * (x ^ 1) + 3]
+        neighbors[c >> 2, c & 3] = (d >> 2) if d >= 0 else -1
+
+
+# ---------------------------------------------------------------------------------------
+# the driver
+def _run(pool, tasks):
+    """Results of the zero-argument ``tasks``: on the pool's threads and this one, or one
+    after the other without a pool."""
+    if pool is None:
+        return [task() for task in tasks]
+    futures = [pool.submit(task) for task in tasks[1:]]
+    first = tasks[0]()
+    return [first] + [f.result() for f in futures]
+
+
+def triangulate(pts, workers=2):
+    """Divide-and-conquer Delaunay triangulation of validated (n, 2) float64 points on up to
+    ``workers`` threads, in the calling convention of ``triangulation._algorithm``.
+
+    Inputs of fewer than ``PARALLEL_MIN`` points (read at each call), and those whose
+    root is not a cut by keys with two distinct points per side, run
+    ``divide_conquer.triangulate`` on this thread. Otherwise the two sides of the root's cut are sorted and built on two threads (one
+    thread when ``workers == 1``, with the same result: the arrays depend only on the
+    input). ``stats`` as ``divide_conquer.triangulate`` (both sides and the merge summed),
+    plus ``pieces``: 2 when the root was split, else 1."""
+    n = pts.shape[0]
+    if n < max(PARALLEL_MIN, 2 * PIECES):
+        return _sequential(pts)
+    pool = ThreadPoolExecutor(min(workers, PIECES)) if workers > 1 else None
+    try:
+        return _split(pts, pool) or _sequential(pts)
+    finally:
+        if pool is not None:
+            pool.shutdown()
+
+
+def _sequential(pts):
+    result = dc.triangulate(pts)
+    result[-1]["pieces"] = 1
+    return result
+
+
+def _split(pts, pool):
+    """The two-sided build; None where the root does not split (see ``triangulate``)."""
+    n = pts.shape[0]
+    bounds = (pts[:, 0].min(), pts[:, 0].max(), pts[:, 1].min(), pts[:, 1].max())
+    keys = np.empty(n, dtype=np.uint32)
+    half = n // 2
+    (lo0, hi0), (lo1, hi1), ordinary = _run(pool, [
+        lambda: _keys_part(pts, 0, half, *bounds, keys),
+        lambda: _keys_part(pts, half, n, *bounds, keys),
+        lambda: _ordinary(pts)])
+    kmin = int(min(lo0, lo1))
+    diff = kmin ^ int(max(hi0, hi1))
+    if diff == 0:
+        return None            # why: every point in one finest cell: cut by medians
+    bit = diff.bit_length() - 1
+    below = ((kmin >> bit) | 1) << bit
+    n_left = int(np.count_nonzero(keys < np.uint32(below)))
+    if n_left < 2 or n - n_left < 2:
+        return None            # why: one point alone beyond the cut: cut by medians
+    axis = 1 - (bit & 1)       # odd bits are x bits
+    spts = np.empty((n, 2), dtype=np.float64)
+    labels = np.empty(n, dtype=np.int32)
+    skeys = np.empty(n, dtype=np.uint32)
+    dup_rows = np.full(n, -1, dtype=np.int64)
+    q = np.empty(8 * (4 * n + 6), dtype=np.int32)
+    sts = [np.zeros(2 + len(dc.STAT_NAMES), dtype=np.int64) for _ in range(PIECES)]
+    starts = (0, n_left)
+    counts = (n_left, n - n_left)
+    for s in range(PIECES):
+        sts[s][dc.A_FREE] = -1
+    sts[1][dc.A_NEXT] = 3 * n_left + 3
+    side = side_ordinary if ordinary else side_any
+
+    def run_side(s):
+        return side(pts, keys, np.uint32(below), s, starts[s], counts[s], spts, labels, skeys,
+                    dup_rows, q, sts[s], bit - 1, axis,
+                    np.empty((dc.MAX_DEPTH, 5), dtype=np.int64),
+                    np.empty((dc.MAX_DEPTH, 2), dtype=np.int64), np.empty((2, dc.SAMPLE)))
+
+    (nv_left, ldo, ldi), (nv_right, rdi, rdo) = _run(pool, [lambda: run_side(0),
+                                                          lambda: run_side(1)])
+    if nv_left < 2 or nv_right < 2:
+        return None            # why: a side of duplicates of one point: cut by medians
+    # the slots between the left side's last and the right side's first: no edges
+    q[8 * int(sts[0][dc.A_NEXT]):8 * (3 * n_left + 3)] = -1
+    merge = dc.merge_ordinary if ordinary else dc.merge_any
+    e0, _ = merge(spts, q, sts[1], ldo, ldi, rdi, rdo)
+    nv = nv_left + nv_right
+    stats = {name: int(sts[0][2 + k] + sts[1][2 + k]) for k, name in enumerate(dc.STAT_NAMES)}
+    stats.update(flips=0, triangles_created=0, triangles_destroyed=0,
+                 duplicates=int(n - nv), pieces=PIECES)
+    hull = np.empty(2 * nv, dtype=np.int32)
+    h = dc._outer_face(q, e0, hull)
+    m = 2 * nv - 2 - h
+    if m <= 0:
+        # why: every point on one line; G&S leaves the sorted chain and no face
+        return ALL_COLLINEAR, None, None, None, dup_rows, stats
+    triangles, neighbors = _extract(q, 2 * int(sts[1][dc.A_NEXT]), e0, labels, m, pool)
+    stats["triangles_created"] = m
+    return OK, triangles, neighbors, labels[hull[:h]], dup_rows, stats
+
+
+def _extract(q, nedges, e0, labels, m, pool):
+    """The public arrays from directed edges ``0..nedges-1`` in two halves (see the module
+    header): the left half's triangles numbered up from 0, the right half's down from
+    m - 1."""
+    triangles = np.empty((m, 3), dtype=np.int32)
+    neighbors = np.empty((m, 3), dtype=np.int32)
+    _mark_outer(q, e0)
+    cut = nedges // 2
+    got = _run(pool, [lambda: _number_part(q, 0, cut, labels, triangles, 0, 1),
+                      lambda: _number_part(q, cut, nedges, labels, triangles, m - 1, -1)])
+    if min(got) < 0 or sum(got) != m:
+        raise RuntimeError(f"internal error: {got} faces, expected {m}")
+    _run(pool, [lambda: _link_part(q, 0, cut, neighbors),
+                lambda: _link_part(q, cut, nedges, neighbors)])
+    return triangles, neighbors

@@ -16,8 +16,9 @@ scipy's cells: scipy.spatial.Voronoi of the points plus four far-away guard poin
 cell of an input point is bounded), the region polygons assembled and clipped to the box with
 shapely 2 (vectorised GEOS intersection).  scipy's find_simplex walks from the same start
 for every query, so on a large mesh it is timed on ``--scipy-queries`` of the queries and
-scaled linearly to all of them (the queries are independent; the scaling is printed).
-Medians of ``--repeat`` runs after a warm-up run on a small input (JIT).
+scaled linearly to all of them (the queries are independent; the scaling is printed), plus
+its one-off setup (the first call on a mesh), timed apart and counted once.
+Medians of ``--repeat`` interleaved runs after a warm-up run on a small input (JIT).
 """
 import argparse
 import statistics
@@ -61,8 +62,8 @@ def main(argv=None):
     p.add_argument("--n", type=float, default=1e6, help="number of points (default 1e6)")
     p.add_argument("--repeat", type=int, default=3)
     p.add_argument("--seed", type=int, default=0)
-    p.add_argument("--scipy-queries", type=float, default=500,
-                   help="queries given to scipy's find_simplex (scaled to n; default 500)")
+    p.add_argument("--scipy-queries", type=float, default=200,
+                   help="queries given to scipy's find_simplex (scaled to n; default 200)")
     p.add_argument("--no-scipy", action="store_true", help="ours only")
     p.add_argument("--quick", action="store_true", help="n = 2e4, 2 repeats")
     args = p.parse_args(argv)
@@ -79,12 +80,23 @@ def main(argv=None):
     print(f"JIT warm-up (derive kernels): {time.perf_counter() - t:.1f} s")
 
     rows = []
-    t_tri, tri = timed(lambda: pydelaunay.delaunay(pts), repeat)
-    t_vor, vor = timed(lambda: tri.voronoi(clip=box), repeat)
+    # interleaved repeats: on a shared machine the load drifts, and it should drift for all
+    tri = pydelaunay.delaunay(pts)
+    ops = {"tri": lambda: pydelaunay.delaunay(pts), "vor": lambda: tri.voronoi(clip=box),
+           "emst": tri.emst, "find": lambda: tri.find_triangle(queries),
+           "tri1": lambda: pydelaunay.delaunay(pts, algorithm="incremental")}
+    times = {k: [] for k in ops}
+    results = {}
+    for _ in range(repeat):
+        for k, fn in ops.items():
+            t = time.perf_counter()
+            results[k] = fn()
+            times[k].append(time.perf_counter() - t)
+    t_tri, t_vor, t_emst, t_find, t_tri1 = (statistics.median(times[k]) for k in ops)
+    vor, tree, found = results["vor"], results["emst"], results["find"]
     area = float(vor.cell_areas().sum())
-    t_emst, tree = timed(tri.emst, repeat)
-    t_find, found = timed(lambda: tri.find_triangle(queries), repeat)
-    rows.append(("delaunay()", t_tri, None, ""))
+    rows.append(("delaunay()", t_tri, None, "default"))
+    rows.append(('delaunay(algorithm="incremental")', t_tri1, t_tri1 / t_tri, "one thread"))
     rows.append(("voronoi(clip=box)", t_vor, t_vor / t_tri, "<= 1.5 x delaunay"))
     rows.append(("emst()", t_emst, t_emst / t_tri, "<= 2 x delaunay"))
     rows.append((f"find_triangle({n} queries)", t_find, t_find / t_tri, ""))
@@ -104,21 +116,27 @@ def main(argv=None):
             sarea = float(shapely.area(cells).sum())
             peers.append(("scipy Voronoi + shapely clip", t_svor, t_vor, ">= 3 x", srepeat))
             sd = Delaunay(pts)
-            k = min(n, int(args.scipy_queries))
-            t_sfind, sfound = timed(lambda: sd.find_simplex(queries[:k]), srepeat)
+            # the first call builds scipy's per-simplex transforms: timed apart, counted once
+            t_setup, _ = timed(lambda: sd.find_simplex(queries[:1]), 1)
+            k = max(1, min(n - 1, int(args.scipy_queries)))
+            t_sfind, sfound = timed(lambda: sd.find_simplex(queries[1:k + 1]), srepeat)
             scale = n / k
-            peers.append((f"scipy find_simplex ({k} queries x {scale:g})", t_sfind * scale,
-                          t_find, ">= 5 x", srepeat))
+            peers.append((f"scipy find_simplex ({t_setup:.1f} s setup + {k} queries x "
+                          f"{scale:g})", t_setup + t_sfind * scale, t_find, ">= 5 x", srepeat))
+            peers.append(("  the same without the setup", t_sfind * scale, t_find, "", srepeat))
+            sfound = np.concatenate([sd.find_simplex(queries[:1]), sfound])
+            k += 1
             print(f"scipy cell areas sum to {sarea:.15f}; find_simplex agrees on "
                   f"{np.mean((sfound >= 0) == (found[:k] >= 0)) * 100:.2f} % inside/outside")
-    print(f"\n{'operation':42s} {'ours (s)':>10s} {'/ delaunay':>11s}  target")
+    print(f"\n{'operation':42s} {'ours (s)':>10s} {'/ delaunay':>11s}  target   "
+          "/ incremental")
     for name, t, ratio, target in rows:
         r = "" if ratio is None else f"{ratio:10.2f}x"
-        print(f"{name:42s} {t:10.3f} {r:>11s}  {target}")
+        print(f"{name:42s} {t:10.3f} {r:>11s}  {target:20s} {t / t_tri1:6.2f}x")
     if peers:
-        print(f"\n{'peer':42s} {'peer (s)':>10s} {'ours (s)':>10s} {'speed-up':>9s}  target")
+        print(f"\n{'peer':56s} {'peer (s)':>10s} {'ours (s)':>10s} {'speed-up':>9s}  target")
         for name, t, ours, target, r in peers:
-            print(f"{name:42s} {t:10.3f} {ours:10.3f} {t / ours:8.1f}x  {target}"
+            print(f"{name:56s} {t:10.3f} {ours:10.3f} {t / ours:8.1f}x  {target}"
                   + ("" if r == repeat else f"  (peer run {r}x)"))
     return 0
 

@@ -1,6 +1,8 @@
 """Voronoi diagrams and their clipped cells (triangulation/derived.py, derive/) against
 scipy.spatial.Voronoi, the definition (equidistant vertices, cells containing their sites)
 and area bookkeeping."""
+from types import SimpleNamespace
+
 import numpy as np
 import pytest
 
@@ -143,11 +145,11 @@ def test_polygon_clip_with_hole():
             if poly.contains(shapely.Point(pts[i])):
                 assert any(shapely.Polygon(r).buffer(1e-12).contains(shapely.Point(pts[i]))
                            for r in rings if r.shape[0] >= 3 and _area(r) > 0)
-    # a Mesh domain: the union of its triangles
-    mesh = pydelaunay.triangulate(np.array(outer, dtype=float),
-                                  np.array([[i, (i + 1) % 5] for i in range(5)]))
-    vor = tri.voronoi(clip=mesh)
-    assert vor.cell_areas().sum() == pytest.approx(shapely.Polygon(outer).area, rel=1e-9)
+    # a Mesh-like domain (points and triangles): the union of its triangles
+    domain = SimpleNamespace(points=np.array(outer, dtype=float),
+                             triangles=np.array([[0, 1, 3], [1, 2, 3], [0, 3, 4]]))
+    vor = tri.voronoi(clip=domain)
+    assert vor.cell_areas().sum() == pytest.approx(14.0, rel=1e-9)
 
 
 def test_errors():
@@ -156,7 +158,8 @@ def test_errors():
         tri.voronoi(clip=(1, 0, 0, 1))
     with pytest.raises(ValueError, match="finite"):
         tri.voronoi(clip=(0, 0, np.nan, 1))
-    mesh = pydelaunay.triangulate(np.array([[0.0, 0.0], [1, 0], [0, 1]]),
-                                  np.array([[0, 1], [1, 2], [2, 0]]))
+    # a constrained Mesh refuses (built without running the constrained kernels)
+    mesh = object.__new__(pydelaunay.Mesh)
+    mesh.segments = np.zeros((0, 2), dtype=np.int32)
     with pytest.raises(TypeError, match="constrained Mesh"):
         mesh.voronoi()

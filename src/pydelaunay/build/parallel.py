@@ -32,7 +32,14 @@ triangulation of ``divide_conquer.triangulate`` (same cuts below the root, same 
 the same triangles and hull, numbered differently.
 
 Where the root is not a cut by keys with at least two distinct points per side (all
-points in one finest cell, one point alone beyond the cut) the sequential build runs.
+points equal, one point alone beyond the cut) the sequential build runs.
+
+The side kernels call ``divide_conquer``'s cached ``build_ordinary`` / ``build_any`` rather
+than inlining ``_build`` once more: the GIL is released at our ``nogil`` entry and calls
+between jitted functions are native calls, so the result is the same and the recursion is
+compiled once for both modules (an inlined copy would compile it again for each predicate
+pair, tens of seconds cold). As everywhere numba caches, delete the cache after editing a
+callee.
 """
 from concurrent.futures import ThreadPoolExecutor
 

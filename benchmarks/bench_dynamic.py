@@ -81,7 +81,8 @@ def main(argv=None):
         times, tri = one_run(base, k, rng)
         runs.append(times)
     med = {name: statistics.median(r[name] for r in runs) for name in runs[0]}
-    print(f"n = {n:,}, k = {k:,} ({args.fraction:.0%}), medians of {args.repeat} runs")
+    print(f"n = {n:,}, k = {k:,} ({args.fraction:.0%}), medians of {args.repeat} runs; "
+          f"rebuild = delaunay(points), which ran {tri.algorithm!r}")
     print("| operation | median | / rebuild |")
     print("|---|---:|---:|")
     for name, value in med.items():

@@ -33,6 +33,7 @@ from numba import njit
 
 from ..mesh.topology import GHOST, flip, link, nxt, prv
 from .dynamic import FREE, touch
+from .flip import ghost_edge
 from .incremental import (OK, _incircle_any, _incircle_ordinary, _orient_any,
                           _orient_ordinary, points_are_ordinary)
 
@@ -44,9 +45,28 @@ REMOVE_STAT_NAMES = ("orient2d_calls", "orient2d_exact", "incircle_calls", "inci
                      "flips", "hull_vertices", "degree_sum")
 
 
+# The predicates are called, not inlined, and chosen by a flag (``orient``/``incircle`` below
+# are that flag: True for the "any" pair of ``incremental``, for every finite input, False for
+# the "ordinary" one): one compiled kernel instead of two inlined copies, which halves the
+# cold compile for a cost of a call per predicate.
+@njit(cache=True)
+def _orient_sign(ax, ay, bx, by, cx, cy, any_input):
+    if any_input:
+        return _orient_any(ax, ay, bx, by, cx, cy)
+    return _orient_ordinary(ax, ay, bx, by, cx, cy)
+
+
+@njit(cache=True)
+def _incircle_sign(ax, ay, bx, by, cx, cy, dx, dy, any_input):
+    if any_input:
+        return _incircle_any(ax, ay, bx, by, cx, cy, dx, dy)
+    return _incircle_ordinary(ax, ay, bx, by, cx, cy, dx, dy)
+
+
 @njit(cache=True, inline="always")
 def _orient3(pts, a, b, c, stats, orient):
-    s, e = orient(pts[a, 0], pts[a, 1], pts[b, 0], pts[b, 1], pts[c, 0], pts[c, 1])
+    s, e = _orient_sign(pts[a, 0], pts[a, 1], pts[b, 0], pts[b, 1], pts[c, 0], pts[c, 1],
+                        orient)
     stats[R_ORIENT] += 1
     stats[R_ORIENT_EXACT] += e
     return s
@@ -65,15 +85,10 @@ def _in_conflict(pts, tv, tn, c, stats, orient, incircle):
     b = tv[4 * u + 1]
     d = tv[4 * u + 2]
     if a == GHOST or b == GHOST or d == GHOST:
-        if a == GHOST:
-            x, y = b, d
-        elif b == GHOST:
-            x, y = d, a
-        else:
-            x, y = a, b
+        x, y = ghost_edge(tv, u)
         return _orient3(pts, x, y, p, stats, orient) > 0.0
-    s, e = incircle(pts[a, 0], pts[a, 1], pts[b, 0], pts[b, 1], pts[d, 0], pts[d, 1],
-                    pts[p, 0], pts[p, 1])
+    s, e = _incircle_sign(pts[a, 0], pts[a, 1], pts[b, 0], pts[b, 1], pts[d, 0], pts[d, 1],
+                          pts[p, 0], pts[p, 1], incircle)
     stats[R_INCIRCLE] += 1
     stats[R_INCIRCLE_EXACT] += e
     return s > 0.0
@@ -320,37 +335,29 @@ def _remove_all(pts, tv, tn, nreal, verts, vtri, mark, stamp, queued, seen, seri
 
 
 @njit(cache=True)
-def remove_ordinary(pts, tv, tn, nreal, verts, vtri, mark, stamp, queued, seen, serial, dirty,
-                    stats):
+def remove_vertices(pts, tv, tn, nreal, verts, vtri, mark, stamp, queued, seen, serial, dirty,
+                    stats, any_input):
     """Remove the vertices ``verts`` (distinct rows of ``pts``, in that order) from the
     triangulation ``tv``/``tn`` (``nreal`` real triangles; ``vtri[v]`` a corner of each
     vertex; ``mark`` below ``stamp`` and ``queued`` zero, per slot and corner), listing the
-    slots changed in ``dirty``. Freed slots are marked ``FREE`` (compact them with ``dynamic.compact``).
-    Returns ``(status, free slots, dirty count)``. Precondition: the points are ordinary
-    (``incremental.points_are_ordinary``)."""
+    slots changed in ``dirty``. Freed slots are marked ``FREE`` (compact them with
+    ``dynamic.compact``). Returns ``(status, free slots, dirty count)``. ``any_input``: False
+    only when the points are ordinary (``incremental.points_are_ordinary``)."""
     return _remove_all(pts, tv, tn, nreal, verts, vtri, mark, stamp, queued, seen, serial,
-                       dirty, stats, _orient_ordinary, _incircle_ordinary)
-
-
-@njit(cache=True)
-def remove_any(pts, tv, tn, nreal, verts, vtri, mark, stamp, queued, seen, serial, dirty,
-               stats):
-    """``remove_ordinary`` for any finite points."""
-    return _remove_all(pts, tv, tn, nreal, verts, vtri, mark, stamp, queued, seen, serial,
-                       dirty, stats, _orient_any, _incircle_any)
-
+                       dirty, stats, any_input, any_input)
 
 
 def remove_kernel(dyn, verts):
     """Run the removal kernel that fits the points on the arrays of ``dyn`` (a
     ``dynamic.Dynamic``). Returns ``(status, free, dirty count, counters)``."""
     counters = np.zeros(len(REMOVE_STAT_NAMES), dtype=np.int64)
-    kernel = remove_ordinary if points_are_ordinary(dyn.magnitudes) else remove_any
     if dyn.stamp > np.iinfo(np.int32).max - verts.shape[0] - 2:
         dyn.mark[:] = 0
         dyn.stamp = 0
-    status, free, nd = kernel(dyn.points, dyn.tv, dyn.tn, dyn.m, verts, dyn.vtri, dyn.mark,
-                              dyn.stamp, dyn.queued, dyn.seen, dyn.serial, dyn.dirty, counters)
+    status, free, nd = remove_vertices(dyn.points, dyn.tv, dyn.tn, dyn.m, verts, dyn.vtri,
+                                       dyn.mark, dyn.stamp, dyn.queued, dyn.seen, dyn.serial,
+                                       dyn.dirty, counters,
+                                       not points_are_ordinary(dyn.magnitudes))
     dyn.stamp += verts.shape[0]
     if status == NO_EAR:
         raise RuntimeError("internal error: a removal hole had no ear")

@@ -163,8 +163,9 @@ def test_concave_domain_ignores_outside_vertices():
 
 def test_slanted_hull_segments():
     """Encroached convex-hull segments of generic slope: no double near a split point lies
-    exactly on the hull line, so they are kept whole and the mesh is still Delaunay; the
-    hull stays convex (check())."""
+    exactly on the hull line, so each is split at a point a hair inside it (the sliver
+    between the hull edge and the two pieces stays in the mesh, the hull stays convex:
+    check()), and every subsegment ends up unencroached."""
     ang = np.radians([3.0, 97.0, 181.0, 263.0])
     pts = np.c_[np.cos(ang), np.sin(ang)] * [1.3, 0.7]
     rng = np.random.default_rng(9)
@@ -175,7 +176,7 @@ def test_slanted_hull_segments():
     allp = np.vstack([pts, near])
     seg = [[i, (i + 1) % 4] for i in range(4)]
     m = _full_check(triangulate(allp, seg, conforming=True, convex_hull=True))
-    assert m.stats["conforming_hull_kept"] > 0
+    assert m.stats["conforming_hull_kept"] == 0 and m.stats["conforming_splits"] > 0
     # the same domain inside a larger box: its sides are interior segments and are split
     box = np.array(BOX) * 2
     m = _full_check(triangulate(np.vstack([allp, box]), seg + [[34 + i, 34 + j]

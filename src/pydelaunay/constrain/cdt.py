@@ -44,6 +44,7 @@ class Internal:
     dup_of: np.ndarray = None     # internal id -> internal id of the equal vertex, or -1
     pieces: np.ndarray = None     # segment -> its number of edges
     unsplit: np.ndarray = None    # (k, 2) conforming: subsegments no split point fitted
+    segment_ends: np.ndarray = None   # (s, 2) each segment's endpoints, internal ids
 
 
 @njit(cache=True)
@@ -188,5 +189,6 @@ def insert(I, segments, snap=SNAP):
     I.labels = np.concatenate([order[:n].astype(np.int32), np.arange(n, nv, dtype=np.int32)])
     I.bends = np.stack([bend_v[:nbend], bend_s[:nbend]], axis=1)
     I.pieces = pieces
+    I.segment_ends = np.stack([sa, sb], axis=1)
     I.pts, I.nv, I.tv, I.tn, I.tc, I.vt, I.ntri = pts, nv, tv, tn, tc, vt, ntri
     return I

@@ -44,7 +44,7 @@ from ..mesh.topology import GHOST, nxt, prv
 from ..predicates import in_diametral_circle
 from .cdt import SNAP, _grow
 from .cavity import legalize
-from .edit import NEED_ROOM, OK, c_split_edge, legalize_around
+from .edit import NEED_ROOM, OK, c_split_edge, c_split_triangle, legalize_around
 
 TOO_MANY_STEINER = 4    # the Steiner point budget ran out
 NO_SPLIT_POINT = 5      # no rounded point along a subsegment gave valid triangles (kept whole)
@@ -58,7 +58,7 @@ STAT_NAMES = ("conforming_splits", "conforming_shell_splits", "conforming_retrie
               "conforming_hull_kept", "conforming_rerouted", "conforming_unsplit_tries")
 
 # _split_point outcomes
-SPLIT, NO_POINT, HULL_KEPT = 0, 1, 2
+SPLIT, NO_POINT, HULL_KEPT, INSIDE = 0, 1, 2, 3
 # how many ulps around a rounded split point are searched for one on a hull edge's line
 _NEAR = 2
 
@@ -175,7 +175,7 @@ def _round(v, flush):
 
 
 @njit(inline="always")
-def _split_point(pts, tv, tn, c, center, flush, stats, orient):
+def _split_point(pts, tv, tn, c, center, alive, flush, stats, orient):
     """Choose and round the split point of the edge opposite ``c``: ``(outcome, vx, vy)``.
 
     HULL_KEPT: a convex-hull subsegment with no representable point on its line nearby is
@@ -199,6 +199,16 @@ def _split_point(pts, tv, tn, c, center, flush, stats, orient):
     if f0 != 0.5:
         stats[C_SHELL_SPLITS] += 1
     hull_side = a == GHOST or d == GHOST
+    # a boundary subsegment (one side outside the domain or beyond the hull) may also be
+    # split at a point strictly inside its domain triangle (p, q, r), a hair off its line:
+    # the sliver left between the old edge and the two pieces lies outside the domain
+    in_t = a != GHOST and alive[c >> 2] != 0
+    in_u = d != GHOST and alive[tn[c] >> 2] != 0
+    boundary = in_t != in_u
+    if in_t:
+        p, q, r = a, b, x
+    else:
+        p, q, r = d, x, b
     for attempt in range(len(_FALLBACK) + 1):
         f = f0 if attempt == 0 else _FALLBACK[attempt - 1]
         if f == 0.5:
@@ -209,23 +219,31 @@ def _split_point(pts, tv, tn, c, center, flush, stats, orient):
             vy = pts[o, 1] + f * (pts[w, 1] - pts[o, 1])
         vx = _round(vx, flush)
         vy = _round(vy, flush)
+        ux = _ulp(vx)
+        uy = _ulp(vy)
         if not hull_side:
             if _point_ok(pts, a, b, x, d, vx, vy, orient):
                 return SPLIT, vx, vy
-            stats[C_RETRIES] += 1
-            continue
-        # a hull edge: only a point exactly on its line keeps the hull convex without
-        # slivers (one inside leaves a reflex hull vertex, one outside a needle between
-        # it and its neighbours); look for one in the ulp neighbourhood
-        ux = _ulp(vx)
-        uy = _ulp(vy)
-        for i in range(-_NEAR, _NEAR + 1):
-            for j in range(-_NEAR, _NEAR + 1):
-                wx = _round(vx + i * ux, flush)
-                wy = _round(vy + j * uy, flush)
-                side, _e = orient(pts[b, 0], pts[b, 1], pts[x, 0], pts[x, 1], wx, wy)
-                if side == 0.0 and _point_ok(pts, a, b, x, d, wx, wy, orient):
-                    return SPLIT, wx, wy
+        else:
+            # a hull edge split on the edge: only a point exactly on its line keeps the
+            # hull convex without slivers; look for one in the ulp neighbourhood
+            for i in range(-_NEAR, _NEAR + 1):
+                for j in range(-_NEAR, _NEAR + 1):
+                    wx = _round(vx + i * ux, flush)
+                    wy = _round(vy + j * uy, flush)
+                    side, _e = orient(pts[b, 0], pts[b, 1], pts[x, 0], pts[x, 1], wx, wy)
+                    if side == 0.0 and _point_ok(pts, a, b, x, d, wx, wy, orient):
+                        return SPLIT, wx, wy
+        if boundary:
+            for i in range(-_NEAR, _NEAR + 1):
+                for j in range(-_NEAR, _NEAR + 1):
+                    wx = _round(vx + i * ux, flush)
+                    wy = _round(vy + j * uy, flush)
+                    o1, _e = orient(pts[q, 0], pts[q, 1], pts[r, 0], pts[r, 1], wx, wy)
+                    o2, _e = orient(pts[r, 0], pts[r, 1], pts[p, 0], pts[p, 1], wx, wy)
+                    o3, _e = orient(pts[p, 0], pts[p, 1], pts[q, 0], pts[q, 1], wx, wy)
+                    if o1 > 0.0 and o2 > 0.0 and o3 > 0.0:
+                        return INSIDE, wx, wy
         stats[C_RETRIES] += 1
     return HULL_KEPT if hull_side else NO_POINT, 0.0, 0.0
 
@@ -289,6 +307,44 @@ def _legalize(pts, tv, tn, tc, vt, v, stack, sp, stats, orient, incircle):
     return True
 
 
+@njit(inline="always")
+def _split_inside(pts, tv, tn, tc, vt, c, v, ntri, alive, stack, stats, orient, incircle):
+    """Split the boundary subsegment opposite ``c`` at ``v``, which lies strictly inside
+    the domain triangle on one side of it: that triangle is split in three, the new sliver
+    on the subsegment (outside the domain from now on) keeps the old edge unmarked, and its
+    two other sides become the subsegment's pieces. Returns the new triangle count
+    (negated when the flips ran out of stack)."""
+    e = tn[c]
+    if tv[c] != GHOST and alive[c >> 2] != 0:
+        t = c >> 2
+        k = c - 4 * t
+    else:
+        t = e >> 2
+        k = e - 4 * t
+    sid = tc[4 * t + k]
+    t1 = ntri
+    t2 = ntri + 1
+    code = alive[t]
+    c_split_triangle(tv, tn, tc, vt, t, v, t1, t2)
+    # t = (v0, v1, v) holds the old side 2, t1 = (v1, v2, v) side 0, t2 = (v2, v0, v) side 1
+    sliver = t if k == 2 else (t1 if k == 0 else t2)
+    alive[t1] = code
+    alive[t2] = code
+    alive[sliver] = 0
+    tc[4 * sliver + 2] = -1
+    tc[tn[4 * sliver + 2]] = -1
+    for q in range(2):
+        tc[4 * sliver + q] = sid
+        tc[tn[4 * sliver + q]] = sid
+    sp = 0
+    for s in (t, t1, t2):
+        if s != sliver:
+            stack[sp] = 4 * s + 2
+            sp += 1
+    ok = _legalize(pts, tv, tn, tc, vt, v, stack, sp, stats, orient, incircle)
+    return ntri + 2 if ok else -(ntri + 2)
+
+
 @njit(cache=True)
 def _queue_star(tv, tn, tc, vt, v, qa, qb, nq, budget):
     """Queue every constrained edge of a triangle around ``v``: its two halves and the
@@ -319,7 +375,9 @@ def _queue_star(tv, tn, tc, vt, v, qa, qb, nq, budget):
 @njit(inline="always")
 def conform(pts, nv, tv, tn, tc, vt, ntri, qa, qb, nq, center, alive, bend_v, bend_s,
             nbend, stack, stats, max_new, flush, snap, orient, incircle):
-    """Split queued subsegments (``qa[i]-qb[i]``, popped last first) while encroached.
+    """Split queued subsegments (``qa[i]-qb[i]``, popped last first) while encroached;
+    an entry with ``qa[i] = -a - 1`` is split whether encroached or not (refinement queues
+    the subsegments a circumcentre would encroach that way).
 
     Stale entries (edges split since) are skipped. Returns ``(status, nv, ntri, nq,
     nbend)``: OK when the queue is empty; NEED_ROOM before a split that might not fit
@@ -337,12 +395,20 @@ def conform(pts, nv, tv, tn, tc, vt, ntri, qa, qb, nq, center, alive, bend_v, be
             return NEED_ROOM, nv, ntri, nq, nbend
         nq -= 1
         stats[C_POPPED] += 1
-        c = _find_edge(tv, tn, vt, qa[nq], qb[nq], budget)
+        qa_ = qa[nq]
+        forced = qa_ < 0
+        if forced:
+            qa_ = -qa_ - 1
+        c = _find_edge(tv, tn, vt, qa_, qb[nq], budget)
         if c < 0 or tc[c] < 0:
             continue
         ce = _encroached(pts, tv, tn, c, alive, stats)
         if ce < 0:
-            continue
+            if not forced:
+                continue
+            # encroached by a point not yet inserted (a refinement centre): split anyway,
+            # measuring nearness from a real apex
+            ce = c if tv[c] != GHOST else tn[c]
         if added >= max_new:
             return TOO_MANY_STEINER, nv, ntri, nq + 1, nbend
         # the encroaching apex lies (nearly) on the subsegment: a vertex the segment
@@ -357,7 +423,8 @@ def conform(pts, nv, tv, tn, tc, vt, ntri, qa, qb, nq, center, alive, bend_v, be
             if apex == -2:
                 return STACK_FULL, nv, ntri, nq, nbend
         if apex < 0:
-            outcome, vx, vy = _split_point(pts, tv, tn, c, center, flush, stats, orient)
+            outcome, vx, vy = _split_point(pts, tv, tn, c, center, alive, flush, stats,
+                                           orient)
             if outcome == HULL_KEPT:
                 stats[C_HULL_KEPT] += 1
                 continue
@@ -388,6 +455,17 @@ def conform(pts, nv, tv, tn, tc, vt, ntri, qa, qb, nq, center, alive, bend_v, be
         bend_v[nbend] = v
         bend_s[nbend] = tc[c]
         nbend += 1
+        if outcome == INSIDE:
+            ntri = _split_inside(pts, tv, tn, tc, vt, c, v, ntri, alive, stack, stats,
+                                 orient, incircle)
+            if ntri < 0:
+                return STACK_FULL, nv, -ntri, nq, nbend
+            nv += 1
+            added += 1
+            stats[C_SPLITS] += 1
+            budget = 4 * ntri + 16
+            nq = _queue_star(tv, tn, tc, vt, v, qa, qb, nq, budget)
+            continue
         t = c >> 2
         u = tn[c] >> 2
         t3 = ntri
@@ -471,7 +549,8 @@ def make_conforming(I, max_steiner=None, snap=SNAP, alive=None):
     center = np.zeros(capv, dtype=np.bool_)
     center[:nv] = degree >= 2
     capt = tv.shape[0] // 4
-    alive_all = np.ones(capt, dtype=np.bool_)
+    # int32 like refinement's region codes, so one compiled kernel serves both (0: outside)
+    alive_all = np.ones(capt, dtype=np.int32)
     if alive is not None:
         alive_all[:ntri] = alive[:ntri]
     alive = alive_all
@@ -505,7 +584,7 @@ def make_conforming(I, max_steiner=None, snap=SNAP, alive=None):
         vt = _grow(vt, capv)
         center = _grow(center, capv, False)
         capt = 2 * capv
-        alive = _grow(alive, capt, True)
+        alive = _grow(alive, capt, 1)
         tv = _grow(tv, 4 * capt)
         tn = _grow(tn, 4 * capt)
         tc = _grow(tc, 4 * capt, -1)

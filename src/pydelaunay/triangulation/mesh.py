@@ -10,6 +10,7 @@ from ..constrain import regions as reg
 from ..constrain.cdt import SNAP, check_segments, insert, triangulate_vertices
 from ..constrain.conform import make_conforming
 from ..mesh.validate import CheckError, _combinatorial, _geometric
+from ..refine.ruppert import refine_mesh
 from ..mesh.validate_mesh import (mesh_constrained_delaunay, mesh_marks, mesh_orientation,
                                   seeds_inside)
 from ..predicates import orient2d
@@ -127,6 +128,8 @@ class Mesh(Triangulation):
 
     conforming = False
     snap = SNAP
+    min_angle = None
+    max_area = None
     unsplit_subsegments = np.empty((0, 2), dtype=np.int32)
 
     def __init__(self, points, triangles, neighbors, hull, vertex_map, stats, **parts):
@@ -216,7 +219,59 @@ class Mesh(Triangulation):
                     raise CheckError(f"check failed: triangle {t} has an edge whose far "
                                      "vertex is strictly inside its circumcircle: a "
                                      "conforming mesh must be Delaunay")
+            if self.min_angle is not None and not self.stats.get("refine_bad_left", 0):
+                self._check_quality()
         return self
+
+    def _check_quality(self):
+        """Refinement's promise: the smallest angle of every triangle at least
+        ``min_angle`` (up to rounding of the angle computation) unless it lies between two
+        subsegments (an input angle), every area within its bound."""
+        p = self.points[self.triangles]
+        e = np.stack([p[:, 2] - p[:, 1], p[:, 0] - p[:, 2], p[:, 1] - p[:, 0]], axis=1)
+        length = np.linalg.norm(e, axis=2)
+        area = 0.5 * (e[:, 2, 0] * (-e[:, 1, 1]) - e[:, 2, 1] * (-e[:, 1, 0]))
+        # the angle at corner k is opposite edge k: sin = 2 area / (product of the others)
+        others = np.stack([length[:, 1] * length[:, 2], length[:, 2] * length[:, 0],
+                           length[:, 0] * length[:, 1]], axis=1)
+        k = np.argmin(length, axis=1)            # the smallest angle faces the shortest edge
+        rows = np.arange(len(k))
+        angle = np.degrees(np.arcsin(np.clip(2 * area / others[rows, k], -1, 1)))
+        es = self.edge_segment
+        forced = (es[rows, (k + 1) % 3] >= 0) & (es[rows, (k + 2) % 3] >= 0)
+        bad = np.nonzero((angle < self.min_angle * (1 - 1e-9)) & ~forced)[0]
+        if bad.size:
+            # the shell rule of refinement: the shortest edge joins two points on two
+            # segments meeting at a small angle, at one distance from where they meet
+            tri = self.triangles
+            on = self._segment_of_vertex()
+            ends = self.vertex_map[self.input_segments]
+            keep = []
+            for t in bad:
+                p_, q_ = tri[t, (k[t] + 1) % 3], tri[t, (k[t] + 2) % 3]
+                if not _on_one_shell(self.points, on.get(int(p_), ()), on.get(int(q_), ()),
+                                     ends, p_, q_):
+                    keep.append(t)
+            bad = np.array(keep, dtype=np.int64)
+        if bad.size:
+            t = int(bad[0])
+            raise CheckError(f"check failed: triangle {t} has a smallest angle of "
+                             f"{angle[t]:.6g} degrees, below min_angle={self.min_angle}")
+        bound = np.fmin(self.triangle_max_area, np.inf if self.max_area is None
+                        else self.max_area)
+        over = np.nonzero(area > bound * (1 + 1e-9))[0]
+        if over.size:
+            t = int(over[0])
+            raise CheckError(f"check failed: triangle {t} has area {area[t]:.6g}, above its "
+                             f"bound {bound[t]:.6g}")
+
+    def _segment_of_vertex(self):
+        """vertex -> the input segments it lies on (as a subsegment endpoint)."""
+        on = {}
+        for (u, w), o in zip(self.segments.tolist(), self.segment_origin.tolist()):
+            on.setdefault(u, set()).add(o)
+            on.setdefault(w, set()).add(o)
+        return on
 
     def _unsplit_marks(self):
         """``edge_segment`` with only the unsplit subsegments left marked."""
@@ -332,8 +387,10 @@ class Mesh(Triangulation):
 
 def triangulate(vertices, segments=None, holes=None, regions=None, *, convex_hull=False,
                 conforming=False, fill=None, vertex_markers=None, segment_markers=None,
-                vertex_attributes=None, boundary_count=None, snap=SNAP):
-    """Constrained Delaunay triangulation of a planar straight-line graph.
+                vertex_attributes=None, boundary_count=None, snap=SNAP, min_angle=None,
+                max_area=None, max_steiner=None):
+    """Constrained Delaunay triangulation of a planar straight-line graph, optionally
+    refined into a quality mesh.
 
     Parameters
     ----------
@@ -376,6 +433,22 @@ def triangulate(vertices, segments=None, holes=None, regions=None, *, convex_hul
         length of a vertex is routed through the vertex (decimal inputs such as multiples
         of 0.1 lose exact collinearity to rounding); each such vertex is a recorded bend.
         0 turns both off.
+    min_angle : float, optional
+        Delaunay refinement (Ruppert's algorithm, circumcentres, encroached subsegments
+        split first): every triangle's smallest angle at least this many degrees, except
+        triangles whose small angle lies between two input segments meeting at a vertex
+        (counted in ``stats["refine_small_input_angles"]``). Up to about 33.8 degrees
+        terminates in practice on any input; 60 or more is refused; above 34 the
+        Steiner-point budget stops it. With ``convex_hull=True`` the hull edges become
+        segments (marker 1), as in Triangle's ``-c``.
+    max_area : float, optional
+        Refinement: no triangle larger than this; a region's own bound (the fourth column
+        of ``regions``) applies where it is smaller.
+    max_steiner : int, optional
+        The most vertices refinement may add (default: no limit up to 34 degrees,
+        ``1000 * (vertices + segments) + 100000`` above). When it runs out, a
+        ``DomainWarning`` says how many triangles still miss a criterion and where, and
+        ``stats["refine_bad_left"]`` counts them.
 
     Returns
     -------
@@ -427,9 +500,18 @@ def triangulate(vertices, segments=None, holes=None, regions=None, *, convex_hul
         .astype(np.int32)
     vattr = np.empty((n, 0)) if vertex_attributes is None else \
         np.asarray(vertex_attributes, dtype=np.float64).reshape(n, -1)
+    refining = _refinement_args(min_angle, max_area, max_steiner, conforming)
+    if refining and vattr.shape[1]:
+        raise ValueError("vertex_attributes cannot be combined with min_angle/max_area yet: "
+                         "interpolating them at interior Steiner points is not implemented")
+    nseg_in = seg.shape[0]
+    if refining and (convex_hull or seg.shape[0] == 0) and fill is None:
+        # Triangle's -c with refinement: the hull edges become segments (marker 1) so that
+        # no circumcentre falls outside the domain
+        seg, smark = _with_hull_segments(internal, seg, smark)
     insert(internal, seg, snap)
     # a segment left without an edge of its own repeats earlier ones (or lies on them)
-    repeated = np.nonzero(internal.pieces == 0)[0]
+    repeated = np.nonzero(internal.pieces[:nseg_in] == 0)[0]
     keep_rows = np.arange(seg.shape[0])
     if seg.shape[0] == 0:
         convex_hull = True
@@ -444,10 +526,27 @@ def triangulate(vertices, segments=None, holes=None, regions=None, *, convex_hul
             warnings.simplefilter("ignore", DomainWarning)
             state = _classify(internal, hole_pts, region_rows, convex_hull, fill, toggles)[0]
         make_conforming(internal, snap=snap, alive=state != 1)
+    refined = None
+    if refining:
+        refined, classified = _refine(internal, hole_pts, region_rows, convex_hull, fill,
+                                      toggles, min_angle, max_area, max_steiner, snap,
+                                      n + nseg_in)
+    else:
+        classified = None
     mesh = _assemble(internal, pts, seg, keep_rows, repeated, hole_pts, region_rows,
-                     convex_hull, fill, toggles, vmark, smark, vattr)
+                     convex_hull, fill, toggles, vmark, smark, vattr, classified)
     mesh.conforming = bool(conforming)
     mesh.snap = float(snap)
+    if refining:
+        mesh.min_angle = float(min_angle or 0.0)
+        mesh.max_area = float(max_area) if max_area is not None else None
+        mesh.stats["refine_bad_left"] = int(refined.size)
+        if refined.size:
+            why = "stopped by max_steiner" if mesh.stats["refine_stopped_by_budget"] else \
+                "left triangles whose circumcentre could not be inserted"
+            warnings.warn(f"refinement {why}: {refined.size} triangle(s) still miss the "
+                          f"angle or area bound, the first near "
+                          f"{_centroid(internal, refined[0])}", DomainWarning, stacklevel=2)
     if conforming and internal.unsplit.size:
         u = mesh.vertex_map[internal.labels[internal.unsplit]]
         mesh.unsplit_subsegments = u.astype(np.int32)
@@ -457,6 +556,93 @@ def triangulate(vertices, segments=None, holes=None, regions=None, *, convex_hul
                       f"{tuple(b)}; the mesh is only constrained Delaunay across them "
                       "(mesh.unsplit_subsegments)", DomainWarning, stacklevel=2)
     return mesh
+
+
+def _refinement_args(min_angle, max_area, max_steiner, conforming):
+    """Validate the refinement switches; whether refinement was asked for."""
+    if min_angle is None and max_area is None:
+        if max_steiner is not None:
+            raise ValueError("max_steiner applies to refinement: give min_angle or max_area")
+        return False
+    if min_angle is not None:
+        if not isinstance(min_angle, (int, float)) or not np.isfinite(min_angle) \
+                or min_angle < 0:
+            raise ValueError(f"min_angle must be a number of degrees >= 0, got {min_angle!r}")
+        if min_angle >= 60:
+            raise ValueError(f"min_angle={min_angle}: no triangulation has all angles of 60 "
+                             "degrees or more except equilateral ones; refinement cannot "
+                             "reach it (about 33.8 degrees is the practical limit)")
+        if min_angle > 34:
+            warnings.warn(f"min_angle={min_angle} is above the ~33.8 degrees refinement "
+                          "reaches in practice: it may stop only at max_steiner",
+                          DomainWarning, stacklevel=3)
+    if max_area is not None and not (isinstance(max_area, (int, float))
+                                     and np.isfinite(max_area) and max_area > 0):
+        raise ValueError(f"max_area must be a positive number, got {max_area!r}")
+    if max_steiner is not None and not (isinstance(max_steiner, (int, np.integer))
+                                        and max_steiner >= 0):
+        raise ValueError(f"max_steiner must be an integer >= 0, got {max_steiner!r}")
+    if conforming:
+        raise ValueError("conforming=True and refinement cannot be combined yet; refinement "
+                         "alone already splits every encroached subsegment")
+    return True
+
+
+def _with_hull_segments(I, seg, smark):
+    """The segments plus the convex hull's edges not among them (marker 1)."""
+    hull = reg.hull_loop(I.tv, I.tn, I.ntri, I.labels, I.nv).astype(np.int64)
+    edges = np.stack([hull, np.roll(hull, -1)], axis=1)
+    n = max(int(I.nv), 1)
+    have = np.minimum(seg[:, 0], seg[:, 1]) * n + np.maximum(seg[:, 0], seg[:, 1])
+    key = edges.min(axis=1) * n + edges.max(axis=1)
+    new = edges[~np.isin(key, have)]
+    return (np.concatenate([seg, new]).astype(np.int64),
+            np.concatenate([smark, np.ones(new.shape[0], dtype=np.int32)]))
+
+
+def _refine(I, hole_pts, region_rows, convex_hull, fill, toggles, min_angle, max_area,
+            max_steiner, snap, size):
+    """Delaunay refinement of ``I`` in its domain: the slots of bad triangles left and the
+    classification (as :func:`_classify` gives it) of the refined slots."""
+    # the seeds are located now, not in the refined mesh, where a Steiner point or edge
+    # may land right on one (and the warnings about them are given here, once)
+    classified = _classify(I, hole_pts, region_rows, convex_hull, fill, toggles)
+    state, _attr, area_c, _eff, _esc = classified
+    # code: 0 removed; 1 + state otherwise (1: no region, 3 + r: region r)
+    code = np.where(state == 1, 0, state + 1).astype(np.int32)
+    bound = np.full(area_c.size + 1, np.inf)
+    glob = np.inf if max_area is None else float(max_area)
+    bound[1:] = np.fmin(np.where(np.isnan(area_c), np.inf, area_c), glob)
+    bound[1] = glob
+    if max_steiner is None and (min_angle or 0) > 34:
+        max_steiner = 1000 * size + 100000
+    _stats, left, code = refine_mesh(I, code, bound, min_angle or 0.0, max_steiner, snap)
+    state = np.where(code == 0, 1, code - 1).astype(np.int32)
+    return left, (state,) + tuple(classified[1:])
+
+
+def _centroid(I, t):
+    v = I.tv[4 * t:4 * t + 3]
+    return tuple(float(x) for x in I.pts[v].mean(axis=0))
+
+
+def _on_one_shell(points, segs_p, segs_q, ends, p, q):
+    """The shell rule of ``refine.quality`` recomputed: ``p`` on one segment and ``q`` on
+    another meeting it at a shared end at less than 60 degrees, equally far from it
+    (0.1 %)."""
+    for sp in segs_p:
+        for sq in segs_q:
+            if sp == sq:
+                continue
+            for j in set(ends[sp].tolist()) & set(ends[sq].tolist()):
+                if j in (p, q):
+                    continue
+                dp = points[p] - points[j]
+                dq = points[q] - points[j]
+                d1, d2 = np.hypot(*dp), np.hypot(*dq)
+                if abs(d1 - d2) <= 0.001 * max(d1, d2) and dp @ dq > 0.5 * d1 * d2:
+                    return True
+    return False
 
 
 def _within_snap(a, b, w, snap):
@@ -581,10 +767,11 @@ def _seed_slot(I, x, y, start, rng, kind, i):
 
 
 def _assemble(I, pts, seg, keep_rows, repeated, hole_pts, region_rows, convex_hull, fill,
-              toggles, vmark, smark, vattr):
+              toggles, vmark, smark, vattr, classified=None):
     n = I.n
-    state, attr_c, area_c, effective, escaped = _classify(I, hole_pts, region_rows,
-                                                          convex_hull, fill, toggles)
+    if classified is None:
+        classified = _classify(I, hole_pts, region_rows, convex_hull, fill, toggles)
+    state, attr_c, area_c, effective, escaped = classified
     newid = np.empty(I.ntri, dtype=np.int32)
     m, ghosts = reg.number_kept(I.tv, I.ntri, state, newid)
     if m == 0:
@@ -632,7 +819,10 @@ def _assemble(I, pts, seg, keep_rows, repeated, hole_pts, region_rows, convex_hu
     steiner = np.arange(n, N, dtype=np.int32)
     intersections = np.full((N - n, 2), -1, dtype=np.int32)
     reg.crossing_segments(bends, n, intersections)
-    vertex_markers = np.concatenate([vmark, smark[intersections[:, 0]]]) if N > n else vmark
+    # (vertices refinement put inside the domain belong to no segment: marker 0)
+    on_seg = intersections[:, 0]
+    vertex_markers = np.concatenate([vmark, np.where(on_seg >= 0, smark[on_seg], 0)]) \
+        if N > n else vmark
     vertex_attributes = vattr
     if N > n and vattr.shape[1]:
         ends = seg[intersections[:, 0]]

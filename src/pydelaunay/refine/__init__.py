@@ -1,0 +1,1 @@
+"""Delaunay refinement: quality meshes from constrained Delaunay triangulations."""

@@ -386,3 +386,18 @@ def test_subprocess_help_and_console_script():
         assert proc.returncode == 0, proc.stderr
         assert proc.stdout.startswith("usage: pydelaunay")
         assert "examples:" in proc.stdout and proc.stderr == ""
+
+
+def test_poly_input_refined(tmp_path, capsys):
+    poly = pathlib.Path(__file__).parent.parent / "examples" / "plate.poly"
+    rc, out, err = run(capsys, "triangulate", poly, "--min-angle", "30", "--max-area", "0.5",
+                       "--json", "--check", "-o", tmp_path / "q")
+    assert rc == 0, err
+    summary = json.loads(out)
+    from pydelaunay.io import read_poly
+    mesh = pydelaunay.triangulate(read_poly(poly), min_angle=30, max_area=0.5).check()
+    assert summary["triangles"] == mesh.triangles.shape[0]
+    assert summary["triangles"] > pydelaunay.triangulate(read_poly(poly)).triangles.shape[0]
+    rc, out, err = run(capsys, "triangulate", poly.with_suffix(".poly").parent /
+                       "sunflower.node", "--min-angle", "30")
+    assert rc != 0 and "give a .poly" in err

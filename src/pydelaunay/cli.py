@@ -150,13 +150,17 @@ def _triangulate(args):
                  f"{args.input}")
         with warnings.catch_warnings(record=True) as caught:
             warnings.simplefilter("always")
-            tri = triangulate(node, convex_hull=args.convex_hull)
+            tri = triangulate(node, convex_hull=args.convex_hull, min_angle=args.min_angle,
+                              max_area=args.max_area)
         for w in caught:
             print(f"pydelaunay: warning: {w.message}", file=sys.stderr)
         points = tri.points
         rep.step(f"constrained triangulation: {tri.triangles.shape[0]:,} triangles, "
                  f"{tri.segments.shape[0]:,} subsegments")
     else:
+        if args.min_angle is not None or args.max_area is not None:
+            raise UsageError("--min-angle and --max-area refine a domain: give a .poly or "
+                             "GeoJSON input")
         n = points.shape[0]
         rep.enabled = n >= PROGRESS_POINTS
         rep.step(f"read {n:,} points from {args.input}")
@@ -267,6 +271,10 @@ def build_parser():
     tp.add_argument("-c", "--convex-hull", action="store_true",
                     help="(.poly/.geojson) keep the triangles between the outer segments and "
                     "the convex hull, as Triangle's -c")
+    tp.add_argument("--min-angle", type=float, metavar="DEG",
+                    help="refine (.poly/GeoJSON input): smallest angle at least DEG degrees")
+    tp.add_argument("--max-area", type=float, metavar="A",
+                    help="refine (.poly/GeoJSON input): no triangle larger than A")
     tp.add_argument("--algorithm", default="incremental", choices=ALGORITHMS, metavar="NAME",
                     help="(point files) construction algorithm: " + ", ".join(ALGORITHMS))
     tp.add_argument("-o", "--output", metavar="PREFIX",

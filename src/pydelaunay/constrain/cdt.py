@@ -181,10 +181,12 @@ def insert(I, segments, snap=SNAP):
         tv = _grow(tv, 4 * capt)
         tn = _grow(tn, 4 * capt)
         tc = _grow(tc, 4 * capt, -1)
-        size = 2 * wa.shape[0] + 64
-        wa, wb, ws = _grow(wa, size), _grow(wb, size), _grow(ws, size)
-        size = 2 * bend_v.shape[0] + 64
-        bend_v, bend_s = _grow(bend_v, size), _grow(bend_s, size)
+        if nwork + 4 > wa.shape[0]:
+            size = 2 * wa.shape[0] + 64
+            wa, wb, ws = _grow(wa, size), _grow(wb, size), _grow(ws, size)
+        if nbend + 2 > bend_v.shape[0]:      # (only when full: doubling every round would
+            size = 2 * bend_v.shape[0] + 64   # outgrow the mesh exponentially)
+            bend_v, bend_s = _grow(bend_v, size), _grow(bend_s, size)
     stats.update({name: int(v) for name, v in zip(seg_kernel.STAT_NAMES, sstats)})
     I.labels = np.concatenate([order[:n].astype(np.int32), np.arange(n, nv, dtype=np.int32)])
     I.bends = np.stack([bend_v[:nbend], bend_s[:nbend]], axis=1)

@@ -590,8 +590,9 @@ def make_conforming(I, max_steiner=None, snap=SNAP, alive=None):
         tc = _grow(tc, 4 * capt, -1)
         size = max(qa.shape[0], nq + 4 * capv + 64)
         qa, qb = _grow(qa, size), _grow(qb, size)
-        size = 2 * bend_v.shape[0] + 64
-        bend_v, bend_s = _grow(bend_v, size), _grow(bend_s, size)
+        if nbend + 2 > bend_v.shape[0]:      # (only when full: doubling every round would
+            size = 2 * bend_v.shape[0] + 64   # outgrow the mesh exponentially)
+            bend_v, bend_s = _grow(bend_v, size), _grow(bend_s, size)
     I.stats.update({name: int(v) for name, v in zip(STAT_NAMES, stats)})
     out = np.empty((int(np.count_nonzero(tc[:4 * ntri] >= 0)) // 2 + 1, 2), dtype=np.int32)
     left = encroached_left(pts, tv, tn, tc, ntri, alive, out)

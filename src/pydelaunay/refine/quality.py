@@ -110,6 +110,50 @@ def heap_pop(hkey, hslot, hv, nh):
     return nh, key, slot, a, b, c
 
 
+@njit(cache=True)
+def heap_compact(tv, hkey, hslot, hv, nh):
+    """Drop the stale entries (slot no longer holding the remembered vertices) and restore
+    the heap order (Floyd's bottom-up construction); returns the new size."""
+    m = 0
+    for i in range(nh):
+        t = hslot[i]
+        if tv[4 * t] == hv[3 * i] and tv[4 * t + 1] == hv[3 * i + 1] and \
+                tv[4 * t + 2] == hv[3 * i + 2]:
+            hkey[m] = hkey[i]
+            hslot[m] = t
+            hv[3 * m] = hv[3 * i]
+            hv[3 * m + 1] = hv[3 * i + 1]
+            hv[3 * m + 2] = hv[3 * i + 2]
+            m += 1
+    for start in range(m // 2 - 1, -1, -1):
+        i = start
+        key = hkey[i]
+        slot = hslot[i]
+        a = hv[3 * i]
+        b = hv[3 * i + 1]
+        c = hv[3 * i + 2]
+        while True:
+            j = 2 * i + 1
+            if j >= m:
+                break
+            if j + 1 < m and hkey[j + 1] > hkey[j]:
+                j += 1
+            if hkey[j] <= key:
+                break
+            hkey[i] = hkey[j]
+            hslot[i] = hslot[j]
+            hv[3 * i] = hv[3 * j]
+            hv[3 * i + 1] = hv[3 * j + 1]
+            hv[3 * i + 2] = hv[3 * j + 2]
+            i = j
+        hkey[i] = key
+        hslot[i] = slot
+        hv[3 * i] = a
+        hv[3 * i + 1] = b
+        hv[3 * i + 2] = c
+    return m
+
+
 @njit(cache=True, inline="always")
 def _on_one_shell(pts, vseg, ends, p, q):
     """Whether ``p`` and ``q`` lie on two segments meeting at an angle below 60 degrees at a

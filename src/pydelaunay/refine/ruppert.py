@@ -39,7 +39,7 @@ from ..constrain.edit import NEED_ROOM, OK, c_split_edge, c_split_triangle, lega
     locate
 from ..mesh.topology import GHOST, nxt, prv
 from ..predicates import in_diametral_circle
-from .quality import badness, heap_pop, heap_push
+from .quality import badness, heap_compact, heap_pop, heap_push
 
 BAD_WALK = 7            # a point location ran out of steps (a corrupt mesh)
 SPLITS_PER_CALL = 16    # subsegment splits per call of the conforming kernel
@@ -222,6 +222,10 @@ def refine(pts, nv, tv, tn, tc, vt, ntri, code, area_bound, qa, qb, nq, center, 
     ra = rb = rc = -1
     retry_nv = 0
     while True:
+        if nh + RESERVE > hkey.shape[0]:
+            # most entries of a full queue are stale (their triangles were split or
+            # flipped since): drop those before asking for a bigger queue
+            nh = heap_compact(tv, hkey, hslot, hv, nh)
         if (nv + 2 > capv or ntri + 4 > capt or nq + 2 * nv + 64 > qa.shape[0]
                 or nbend + 2 > bend_v.shape[0] or nh + RESERVE > hkey.shape[0]
                 or nv + 8 > stack.shape[0]):
@@ -512,8 +516,9 @@ def refine_mesh(I, code, area_bound, min_angle=0.0, max_steiner=None, snap=SNAP,
         tc = _grow(tc, 4 * capt, -1)
         size = max(qa.shape[0], nq + 4 * capv + 64)
         qa, qb = _grow(qa, size), _grow(qb, size)
-        size = 2 * bend_v.shape[0] + 64
-        bend_v, bend_s = _grow(bend_v, size), _grow(bend_s, size)
+        if nbend + 2 > bend_v.shape[0]:      # (only when full: doubling every round would
+            size = 2 * bend_v.shape[0] + 64   # outgrow the mesh exponentially)
+            bend_v, bend_s = _grow(bend_v, size), _grow(bend_s, size)
         size = max(hkey.shape[0], 2 * capt + 2 * RESERVE, 2 * nh + 2 * RESERVE)
         hkey, hslot, hv = _grow(hkey, size), _grow(hslot, size), _grow(hv, 3 * size)
     stats = {name: int(v) for name, v in zip(CONFORM_STATS, cstats)}

@@ -1,0 +1,84 @@
+"""Delaunay refinement against Triangle's -q/-a on the same domains, in one run.
+
+Cases (issue 5's benchmark): ``square`` the unit square with ``min_angle=30`` and
+``max_area=A`` (Triangle ``pq30aA``); ``wedge`` a 1 degree wedge closed by an arc-like polygon
+(small input angle: it must terminate); ``plate`` the bundled examples/plate.poly (two holes,
+two regions). Prints our time, Triangle's, the ratio, both triangle counts and our smallest
+angle outside the input's small angles (``check()`` verifies it on every result).
+
+    python benchmarks/bench_refine.py --areas 1e-4 1e-5 1e-6 --repeat 3
+"""
+import argparse
+import math
+import pathlib
+import statistics
+import time
+
+import numpy as np
+
+import pydelaunay
+from pydelaunay.io import read_poly
+
+ROOT = pathlib.Path(__file__).resolve().parent.parent
+
+
+def square():
+    v = np.array([[0, 0], [1, 0], [1, 1], [0, 1]], dtype=float)
+    return dict(vertices=v, segments=np.array([[0, 1], [1, 2], [2, 3], [3, 0]]))
+
+
+def wedge(deg=1.0):
+    a = math.radians(deg)
+    v = np.array([[0, 0], [1, 0], [math.cos(a), math.sin(a)], [-0.5, 0.5]])
+    return dict(vertices=v, segments=np.array([[0, 1], [0, 2], [1, 2], [2, 3], [3, 0]]))
+
+
+def plate():
+    p = read_poly(ROOT / "examples" / "plate.poly")
+    d = dict(vertices=p.vertices, segments=p.segments, holes=p.holes)
+    if p.regions is not None and len(p.regions):
+        d["regions"] = p.regions
+    return d
+
+
+def run_ours(d, angle, area):
+    return pydelaunay.triangulate(d["vertices"], d["segments"], holes=d.get("holes"),
+                                  regions=d.get("regions"), min_angle=angle, max_area=area)
+
+
+def run_triangle(d, angle, area):
+    import triangle
+    opts = f"pq{angle}" + (f"a{area:.10f}".rstrip("0") if area else "") + "Q"
+    return triangle.triangulate({k: v for k, v in d.items() if v is not None}, opts)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--areas", nargs="+", type=float, default=[1e-4, 1e-5])
+    ap.add_argument("--angle", type=float, default=30.0)
+    ap.add_argument("--repeat", type=int, default=3)
+    args = ap.parse_args()
+    run_ours(square(), 20, 0.1)                       # compile
+    cases = [(f"square a{a:g}", square(), a) for a in args.areas]
+    cases += [("wedge 1deg", wedge(1.0), None), ("plate", plate(), 1e-3)]
+    for name, d, area in cases:
+        mesh = run_ours(d, args.angle, area).check()
+        ref = run_triangle(d, args.angle, area)
+        ours, theirs = [], []
+        for _ in range(args.repeat):
+            t0 = time.perf_counter()
+            run_ours(d, args.angle, area)
+            t1 = time.perf_counter()
+            run_triangle(d, args.angle, area)
+            t2 = time.perf_counter()
+            ours.append(t1 - t0)
+            theirs.append(t2 - t1)
+        a, b = statistics.median(ours), statistics.median(theirs)
+        print(f"{name:14s} pydelaunay {mesh.triangles.shape[0]:>10,d} triangles {a:8.3f} s   "
+              f"Triangle {ref['triangles'].shape[0]:>10,d} triangles {b:8.3f} s   "
+              f"ratio {a / b:5.2f}   small-angle triangles kept "
+              f"{mesh.stats['refine_small_input_angles']:,}", flush=True)
+
+
+if __name__ == "__main__":
+    main()

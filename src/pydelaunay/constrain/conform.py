@@ -579,29 +579,39 @@ def make_conforming(I, max_steiner=None, snap=SNAP, alive=None):
         if status != NEED_ROOM:
             raise RuntimeError(f"internal error: conforming Delaunay status {status}; "
                                "please report this input")
-        capv = int(capv * 1.5) + 16
-        pts = _grow(pts, capv)
-        vt = _grow(vt, capv)
-        center = _grow(center, capv, False)
-        capt = 2 * capv
-        alive = _grow(alive, capt, 1)
-        tv = _grow(tv, 4 * capt)
-        tn = _grow(tn, 4 * capt)
-        tc = _grow(tc, 4 * capt, -1)
-        size = max(qa.shape[0], nq + 4 * capv + 64)
-        qa, qb = _grow(qa, size), _grow(qb, size)
-        if nbend + 2 > bend_v.shape[0]:      # (only when full: doubling every round would
-            size = 2 * bend_v.shape[0] + 64   # outgrow the mesh exponentially)
-            bend_v, bend_s = _grow(bend_v, size), _grow(bend_s, size)
+        capv, pts, vt, center, tv, tn, tc, qa, qb, bend_v, bend_s = grow_split_arrays(
+            capv, pts, vt, center, tv, tn, tc, qa, qb, nq, bend_v, bend_s, nbend)
+        alive = _grow(alive, tv.shape[0] // 4, 1)
     I.stats.update({name: int(v) for name, v in zip(STAT_NAMES, stats)})
     out = np.empty((int(np.count_nonzero(tc[:4 * ntri] >= 0)) // 2 + 1, 2), dtype=np.int32)
     left = encroached_left(pts, tv, tn, tc, ntri, alive, out)
     I.unsplit = out[:left].copy()
     I.stats["conforming_unsplit"] = int(left)
+    record_splits(I, pts, nv, tv, tn, tc, vt, ntri, nv0, bend_v, bend_s, nbend)
+    return I
+
+
+def grow_split_arrays(capv, pts, vt, center, tv, tn, tc, qa, qb, nq, bend_v, bend_s, nbend):
+    """The arrays of a splitting kernel (this one, refinement's) after NEED_ROOM: 1.5 times
+    the vertex room, twice that in triangle slots, queue room for them; the bend records
+    only when full (doubling them every round would outgrow the mesh exponentially).
+    Returns the new capacity and the arrays in the order given."""
+    capv = int(capv * 1.5) + 16
+    capt = 2 * capv
+    size = max(qa.shape[0], nq + 4 * capv + 64)
+    if nbend + 2 > bend_v.shape[0]:
+        bsize = 2 * bend_v.shape[0] + 64
+        bend_v, bend_s = _grow(bend_v, bsize), _grow(bend_s, bsize)
+    return (capv, _grow(pts, capv), _grow(vt, capv), _grow(center, capv, False),
+            _grow(tv, 4 * capt), _grow(tn, 4 * capt), _grow(tc, 4 * capt, -1),
+            _grow(qa, size), _grow(qb, size), bend_v, bend_s)
+
+
+def record_splits(I, pts, nv, tv, tn, tc, vt, ntri, nv0, bend_v, bend_s, nbend):
+    """Store a splitting kernel's result in ``I``: the arrays, labels for the vertices added
+    after ``nv0``, their bends, and one more edge per bend for its segment."""
     I.labels = np.concatenate([I.labels[:nv0], np.arange(nv0, nv, dtype=np.int32)])
     I.bends = np.concatenate([I.bends, np.stack([bend_v[:nbend], bend_s[:nbend]], axis=1)])
     if getattr(I, "pieces", None) is not None:
-        # each split adds one edge to its segment
         I.pieces = I.pieces + np.bincount(bend_s[:nbend], minlength=I.pieces.size)
     I.pts, I.nv, I.tv, I.tn, I.tc, I.vt, I.ntri = pts, nv, tv, tn, tc, vt, ntri
-    return I

@@ -73,6 +73,31 @@ def heap_push(hkey, hslot, hv, nh, key, slot, a, b, c):
 
 
 @njit(cache=True, inline="always")
+def _sift_down(hkey, hslot, hv, nh, i, key, slot, a, b, c):
+    """Put the entry ``(key, slot, a, b, c)`` at position ``i`` of a heap of ``nh``
+    entries, moving larger children up."""
+    while True:
+        j = 2 * i + 1
+        if j >= nh:
+            break
+        if j + 1 < nh and hkey[j + 1] > hkey[j]:
+            j += 1
+        if hkey[j] <= key:
+            break
+        hkey[i] = hkey[j]
+        hslot[i] = hslot[j]
+        hv[3 * i] = hv[3 * j]
+        hv[3 * i + 1] = hv[3 * j + 1]
+        hv[3 * i + 2] = hv[3 * j + 2]
+        i = j
+    hkey[i] = key
+    hslot[i] = slot
+    hv[3 * i] = a
+    hv[3 * i + 1] = b
+    hv[3 * i + 2] = c
+
+
+@njit(cache=True, inline="always")
 def heap_pop(hkey, hslot, hv, nh):
     """Remove the top entry (``nh > 0``), returning ``(nh, key, slot, a, b, c)``."""
     key = hkey[0]
@@ -87,26 +112,7 @@ def heap_pop(hkey, hslot, hv, nh):
         la = hv[3 * nh]
         lb = hv[3 * nh + 1]
         lc = hv[3 * nh + 2]
-        i = 0
-        while True:
-            j = 2 * i + 1
-            if j >= nh:
-                break
-            if j + 1 < nh and hkey[j + 1] > hkey[j]:
-                j += 1
-            if hkey[j] <= lk:
-                break
-            hkey[i] = hkey[j]
-            hslot[i] = hslot[j]
-            hv[3 * i] = hv[3 * j]
-            hv[3 * i + 1] = hv[3 * j + 1]
-            hv[3 * i + 2] = hv[3 * j + 2]
-            i = j
-        hkey[i] = lk
-        hslot[i] = ls
-        hv[3 * i] = la
-        hv[3 * i + 1] = lb
-        hv[3 * i + 2] = lc
+        _sift_down(hkey, hslot, hv, nh, 0, lk, ls, la, lb, lc)
     return nh, key, slot, a, b, c
 
 
@@ -125,32 +131,9 @@ def heap_compact(tv, hkey, hslot, hv, nh):
             hv[3 * m + 1] = hv[3 * i + 1]
             hv[3 * m + 2] = hv[3 * i + 2]
             m += 1
-    for start in range(m // 2 - 1, -1, -1):
-        i = start
-        key = hkey[i]
-        slot = hslot[i]
-        a = hv[3 * i]
-        b = hv[3 * i + 1]
-        c = hv[3 * i + 2]
-        while True:
-            j = 2 * i + 1
-            if j >= m:
-                break
-            if j + 1 < m and hkey[j + 1] > hkey[j]:
-                j += 1
-            if hkey[j] <= key:
-                break
-            hkey[i] = hkey[j]
-            hslot[i] = hslot[j]
-            hv[3 * i] = hv[3 * j]
-            hv[3 * i + 1] = hv[3 * j + 1]
-            hv[3 * i + 2] = hv[3 * j + 2]
-            i = j
-        hkey[i] = key
-        hslot[i] = slot
-        hv[3 * i] = a
-        hv[3 * i + 1] = b
-        hv[3 * i + 2] = c
+    for i in range(m // 2 - 1, -1, -1):
+        _sift_down(hkey, hslot, hv, m, i, hkey[i], hslot[i], hv[3 * i], hv[3 * i + 1],
+                   hv[3 * i + 2])
     return m
 
 

@@ -34,7 +34,8 @@ from ..build.incremental import (_incircle_any, _incircle_ordinary, _orient_any,
                                  _orient_ordinary)
 from ..constrain.cdt import SNAP, _grow
 from ..constrain.conform import STAT_NAMES as CONFORM_STATS
-from ..constrain.conform import STACK_FULL, TOO_MANY_STEINER, conform_any, conform_ordinary
+from ..constrain.conform import (STACK_FULL, TOO_MANY_STEINER, conform_any, conform_ordinary,
+                                  grow_split_arrays, record_splits)
 from ..constrain.edit import NEED_ROOM, OK, c_split_edge, c_split_triangle, legalize_around, \
     locate
 from ..mesh.topology import GHOST, nxt, prv
@@ -503,22 +504,12 @@ def refine_mesh(I, code, area_bound, min_angle=0.0, max_steiner=None, snap=SNAP,
         if status == STACK_FULL or status != NEED_ROOM:
             raise RuntimeError(f"internal error: refinement status {status}; please report "
                                "this input")
-        capv = int(capv * 1.5) + 16
-        pts = _grow(pts, capv)
-        vt = _grow(vt, capv)
-        center = _grow(center, capv, False)
+        capv, pts, vt, center, tv, tn, tc, qa, qb, bend_v, bend_s = grow_split_arrays(
+            capv, pts, vt, center, tv, tn, tc, qa, qb, nq, bend_v, bend_s, nbend)
+        capt = tv.shape[0] // 4
         vseg = _grow(vseg, capv, -1)
-        capt = 2 * capv
         code = _grow(code, capt, 0)
         stamp = _grow(stamp, capt, -1)
-        tv = _grow(tv, 4 * capt)
-        tn = _grow(tn, 4 * capt)
-        tc = _grow(tc, 4 * capt, -1)
-        size = max(qa.shape[0], nq + 4 * capv + 64)
-        qa, qb = _grow(qa, size), _grow(qb, size)
-        if nbend + 2 > bend_v.shape[0]:      # (only when full: doubling every round would
-            size = 2 * bend_v.shape[0] + 64   # outgrow the mesh exponentially)
-            bend_v, bend_s = _grow(bend_v, size), _grow(bend_s, size)
         size = max(hkey.shape[0], 2 * capt + 2 * RESERVE, 2 * nh + 2 * RESERVE)
         hkey, hslot, hv = _grow(hkey, size), _grow(hslot, size), _grow(hv, 3 * size)
     stats = {name: int(v) for name, v in zip(CONFORM_STATS, cstats)}
@@ -533,9 +524,5 @@ def refine_mesh(I, code, area_bound, min_angle=0.0, max_steiner=None, snap=SNAP,
                       left)
     stats["refine_stopped_by_budget"] = bool(stopped)
     I.stats.update(stats)
-    I.labels = np.concatenate([I.labels[:nv0], np.arange(nv0, nv, dtype=np.int32)])
-    I.bends = np.concatenate([I.bends, np.stack([bend_v[:nbend], bend_s[:nbend]], axis=1)])
-    if getattr(I, "pieces", None) is not None:
-        I.pieces = I.pieces + np.bincount(bend_s[:nbend], minlength=I.pieces.size)
-    I.pts, I.nv, I.tv, I.tn, I.tc, I.vt, I.ntri = pts, nv, tv, tn, tc, vt, ntri
+    record_splits(I, pts, nv, tv, tn, tc, vt, ntri, nv0, bend_v, bend_s, nbend)
     return stats, left[:nleft], code[:ntri]

@@ -8,7 +8,7 @@ import pytest
 
 import pydelaunay
 from pydelaunay.cli.demo import bracket
-from pydelaunay.io import meshio_io
+from pydelaunay.io import meshio_io, shapely_out
 from pydelaunay.triangulation import Mesh, Triangulation
 
 meshio = pytest.importorskip("meshio")
@@ -160,11 +160,11 @@ def test_to_shapely(mesh):
     shapely = pytest.importorskip("shapely")
     vertices, segments, *_ = bracket()
     domain_area = _ring_area(vertices[:12]) - _ring_area(vertices[12:28])
-    triangles = meshio_io.to_shapely(mesh)
+    triangles = shapely_out.to_shapely(mesh)
     assert isinstance(triangles, shapely.MultiPolygon)
     assert len(triangles.geoms) == mesh.triangles.shape[0]
     assert triangles.area == pytest.approx(domain_area, rel=1e-12)
-    domain = meshio_io.to_shapely(mesh, domain=True)
+    domain = shapely_out.to_shapely(mesh, domain=True)
     assert isinstance(domain, shapely.Polygon) and len(domain.interiors) == 1
     assert domain.area == pytest.approx(domain_area, rel=1e-12)
     expected = shapely.Polygon(vertices[:12], [vertices[12:28]])
@@ -176,9 +176,9 @@ def test_cells_to_shapely():
     pts = np.random.default_rng(8).random((30, 2))
     pts = np.vstack([pts, pts[:2]])                       # two duplicates: empty cells
     vor = pydelaunay.delaunay(pts).voronoi(clip=(0, 0, 1, 1))
-    cells = meshio_io.cells_to_shapely(vor)
+    cells = shapely_out.cells_to_shapely(vor)
     assert len(cells) == 32 and cells[30].is_empty and cells[31].is_empty
     assert sum(c.area for c in cells) == pytest.approx(1.0, rel=1e-12)
     assert all(c.covers(shapely.Point(p)) for c, p in zip(cells[:30], pts[:30]))
     with pytest.raises(ValueError, match="no cells"):
-        meshio_io.cells_to_shapely(pydelaunay.delaunay(pts).voronoi())
+        shapely_out.cells_to_shapely(pydelaunay.delaunay(pts).voronoi())

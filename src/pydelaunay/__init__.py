@@ -7,6 +7,7 @@
 """
 from . import plot as _plot
 from .io import meshio_io as _meshio_io
+from .io import shapely_out as _shapely_out
 from .mesh.validate import CheckError
 from .triangulation import DomainWarning, Mesh, Triangulation, delaunay, trace, triangulate
 from .triangulation.derived import Voronoi
@@ -24,9 +25,9 @@ Triangulation.plot_field = _plot.plot_field
 Triangulation.plot_graph = _plot.plot_graph
 Triangulation.to_meshio = _meshio_io.to_meshio
 Triangulation.write = _meshio_io.write
-Triangulation.to_shapely = _meshio_io.to_shapely
+Triangulation.to_shapely = _shapely_out.to_shapely
 Voronoi.plot = _plot.plot_voronoi
-Voronoi.to_shapely = _meshio_io.cells_to_shapely
+Voronoi.to_shapely = _shapely_out.cells_to_shapely
 read = _meshio_io.read
 
 __version__ = "0.1.0"

@@ -100,7 +100,7 @@ def _write_geojson(path, vor, areas):
         return
     # a polygon clip: a cell may be several rings (split, or around a hole)
     import shapely
-    from ..io.meshio_io import cells_to_shapely
+    from ..io.shapely_out import cells_to_shapely
     features = []
     for i, geom in enumerate(cells_to_shapely(vor)):
         features.append({"type": "Feature", "id": i,

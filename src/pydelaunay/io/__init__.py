@@ -9,7 +9,8 @@ and the line at fault.
 
 from ._source import FormatError
 from .area import AreaData, read_area, write_area
-from .geometry import (PolygonPSLG, cells_to_geojson, mesh_to_geojson, pslg_from_geojson,
+from .geojson_out import cells_to_geojson, mesh_to_geojson
+from .geometry import (PolygonPSLG, pslg_from_geojson,
                        pslg_from_rings, pslg_from_shapely)
 from .points import read_points
 from .poly import PolyData, read_poly, write_poly

@@ -1,5 +1,5 @@
-"""meshio and shapely faces of a triangulation: every mesh format meshio knows (VTU, Gmsh,
-XDMF, Medit, PLY, OBJ, ...) in and out, and shapely geometry out.
+"""The meshio face of a triangulation: every mesh format meshio knows (VTU, Gmsh, XDMF,
+Medit, PLY, OBJ, ...) in and out (shapely geometry out: ``shapely_out.py``).
 
 A ``Triangulation`` or ``Mesh`` becomes a ``meshio.Mesh`` with a "triangle" cell block and, for a
 ``Mesh``, a "line" block holding the subsegments. Markers and attributes travel as data arrays
@@ -33,8 +33,7 @@ from numba import njit
 from ..predicates import orient2d
 from ..triangulation import Mesh, Triangulation, delaunay
 
-__all__ = ["to_meshio", "from_meshio", "from_arrays", "read", "write", "to_shapely",
-           "cells_to_shapely"]
+__all__ = ["to_meshio", "from_meshio", "from_arrays", "read", "write"]
 
 _INSTALL = "pip install 'pydelaunay[meshio]'"
 # the cell types a planar triangulation can use; "vertex" blocks (Gmsh's point entities) are
@@ -55,14 +54,6 @@ def _meshio():
     except ImportError:
         raise ImportError(f"meshio files need meshio: {_INSTALL}") from None
     return meshio
-
-
-def _shapely():
-    try:
-        import shapely
-    except ImportError:
-        raise ImportError("shapely geometry needs shapely: pip install shapely") from None
-    return shapely
 
 
 def _integral(values):
@@ -476,46 +467,3 @@ def _as_mesh(points, triangles, neighbors, ref, segments, boundary, vmark, vattr
                 holes=np.empty((0, 2)), regions=np.empty((0, 4)), convex_hull=convex_hull,
                 fill=None, input_segments=segments, bends=empty2,
                 _pieces=np.ones(k, np.int64))
-
-
-# ---------------------------------------------------------------------------------------
-# shapely
-def to_shapely(tri, *, domain=False):
-    """The triangles as a shapely ``MultiPolygon``, or with ``domain=True`` their union (the
-    meshed domain, holes included) as a ``Polygon`` or ``MultiPolygon``."""
-    shapely = _shapely()
-    corners = tri.points[tri.triangles]
-    polygons = shapely.polygons(np.concatenate([corners, corners[:, :1]], axis=1))
-    if domain:
-        # the triangles share whole edges and never overlap: a coverage union is exact
-        return shapely.coverage_union_all(polygons)
-    return shapely.MultiPolygon(list(polygons))
-
-
-def _signed_area(ring):
-    x, y = ring[:, 0], ring[:, 1]
-    return 0.5 * float(np.dot(x, np.roll(y, -1)) - np.dot(np.roll(x, -1), y))
-
-
-def cells_to_shapely(vor):
-    """The clipped cells of a Voronoi diagram (``tri.voronoi(clip=...)``) as a list of shapely
-    geometries, one per input row: a ``Polygon`` (empty for a cell that misses the clip region
-    or a merged duplicate), or a ``MultiPolygon`` where a polygon clip splits the cell."""
-    shapely = _shapely()
-    if vor.cells is None:
-        raise ValueError("no cells: call voronoi(clip=...) to clip the diagram")
-    out = []
-    for cell in vor.cells:
-        rings = [cell] if isinstance(cell, np.ndarray) else list(cell)
-        rings = [np.asarray(r) for r in rings if len(r) >= 3]
-        shells = [shapely.Polygon(r) for r in rings if _signed_area(r) > 0]
-        holes = [shapely.Polygon(r) for r in rings if _signed_area(r) < 0]
-        parts = []
-        for shell in shells:
-            inside = [h for h in holes if shell.contains(h.representative_point())]
-            parts.append(shapely.Polygon(shell.exterior, [h.exterior for h in inside]))
-        if not parts:
-            out.append(shapely.Polygon())
-        else:
-            out.append(parts[0] if len(parts) == 1 else shapely.MultiPolygon(parts))
-    return out

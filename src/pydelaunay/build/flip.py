@@ -21,22 +21,31 @@ none is left (each flip lowers the triangulation in the lifted picture, so it te
 The stack holds corners (``4*t + k``: the edge opposite vertex ``k`` of ``t``), each at most
 once (a flag per corner): a corner popped is tested with whatever edge it names then, which is
 safe because every flip pushes the corners of all the edges it may have made illegal.
+
+From ``flip_lawson.SIDES_MIN`` points on, step 2 flips the left and right halves of the points
+on two threads, then the seam between them (``flip_lawson.py``); the sort and the extraction of
+the public arrays are shared with the sweep-hull (``sweephull_order.py``,
+``sweephull_extract.py``).
 """
 import numpy as np
 from numba import njit
 
-from ..mesh.topology import GHOST, flip, init_triangle, nxt, prv, split_triangle
+from ..mesh.topology import GHOST, flip, init_triangle, nxt, split_triangle
 from .incremental import (ALL_COLLINEAR, OK, SINGLE_POINT, _incircle_any, _incircle_ordinary,
-                          _orient_any, _orient_ordinary, count_real, extract, incircle_call,
-                          orient_call, points_are_ordinary)
-from .tracelog import (K_FLIP, K_HULL_FLIP, K_HULL_STEP, NONE, REMOVED, added, event,
-                       edge_begin, flip_end, legalize, relabel, slot)
+                          _orient_any, _orient_ordinary, incircle_call, orient_call,
+                          points_are_ordinary)
+from .tracelog import (K_HULL_FLIP, K_HULL_STEP, NONE, REMOVED, added, event, edge_begin,
+                       flip_end, relabel, slot)
 from .tracelog import start as log_start
+from . import flip_lawson
+from .flip_lawson import (S_CREATED, S_DESTROYED, S_HULL_FLIPS, S_ORIENT, S_ORIENT_EXACT,
+                          STAT_NAMES as _STAT_NAMES)
+from .flip_lawson import side as lawson
+from .sweephull_extract import extract_public, ghost_edge, run_tasks, usable_workers
+from .sweephull_order import sorted_order
 
-S_ORIENT, S_ORIENT_EXACT, S_INCIRCLE, S_INCIRCLE_EXACT, S_FLIPS, S_CREATED, S_DESTROYED, \
-    S_HULL_FLIPS, S_TESTED = range(9)
-STAT_NAMES = ("orient2d_calls", "orient2d_exact", "incircle_calls", "incircle_exact", "flips",
-              "triangles_created", "triangles_destroyed", "sweep_flips", "edges_tested")
+# the counters' layout is flip_lawson's (its flip loop fills them); these names stay here
+STAT_NAMES = _STAT_NAMES
 
 
 def sorted_distinct(pts):
@@ -48,36 +57,21 @@ def sorted_distinct(pts):
     ``_finish``). Equal means equal coordinates: -0.0 equals 0.0, as for the predicates.
     """
     n = pts.shape[0]
-    # numpy's unstable sort on x alone is six times faster than lexsort; the kernel then
-    # orders each run of equal x by (y, row)
-    order = np.argsort(pts[:, 0])
+    # numpy's unstable sort on x alone, then each run of equal x by (y, row)
+    order = sorted_order(np.ascontiguousarray(pts[:, 0]), pts)
     spts = np.empty((n, 2), dtype=np.float64)
     labels = np.empty(n, dtype=np.int32)
     dup_rows = np.full(n, -1, dtype=np.int64)
-    m = _sort_runs_and_merge(pts, order, spts, labels, dup_rows)
+    m = _merge_equal(pts, order, spts, labels, dup_rows)
     return spts[:m], labels[:m], dup_rows
 
 
 @njit(cache=True)
-def _sort_runs_and_merge(pts, order, spts, labels, dup_rows):
-    """Complete the sort of ``order`` (sorted by x) to (x, y, row) order, then write the
-    distinct points, their smallest rows and the duplicates' rows. Returns their number."""
-    n = order.shape[0]
-    i = 0
-    while i < n:
-        j = i + 1
-        x = pts[order[i], 0]
-        while j < n and pts[order[j], 0] == x:
-            j += 1
-        if j - i > 1:
-            # why: equal x (grids, duplicates): sort by row, then stably by y
-            run = np.sort(order[i:j])
-            perm = np.argsort(pts[run, 1], kind="mergesort")
-            for k in range(j - i):
-                order[i + k] = run[perm[k]]
-        i = j
+def _merge_equal(pts, order, spts, labels, dup_rows):
+    """Write the distinct points of ``order`` (in (x, y, row) order), their smallest rows
+    and the duplicates' rows. Returns their number."""
     m = 0
-    for i in range(n):
+    for i in range(order.shape[0]):
         r = order[i]
         if m > 0 and pts[r, 0] == spts[m - 1, 0] and pts[r, 1] == spts[m - 1, 1]:
             dup_rows[r] = labels[m - 1]
@@ -87,17 +81,6 @@ def _sort_runs_and_merge(pts, order, spts, labels, dup_rows):
         labels[m] = r
         m += 1
     return m
-
-
-@njit(cache=True, inline="always")
-def ghost_edge(tv, t):
-    """The hull edge ``(x, y)`` of ghost ``t`` = ``(x, y, GHOST)`` in some rotation: the
-    hull runs ``y -> x`` and the ghost lies to the left of ``x -> y``."""
-    if tv[4 * t] == GHOST:
-        return tv[4 * t + 1], tv[4 * t + 2]
-    if tv[4 * t + 1] == GHOST:
-        return tv[4 * t + 2], tv[4 * t]
-    return tv[4 * t], tv[4 * t + 1]
 
 
 @njit(cache=True, inline="always")
@@ -231,71 +214,6 @@ def _lexicographic(pts, tv, tn, stack, stats, orient, log=None):
     return OK, ntri
 
 
-@njit(cache=True, inline="always")
-def _push(tn, tv, c, stack, sp, queued):
-    """Push the edge at corner ``c`` unless it is a hull edge or already named on the stack."""
-    e = tn[c]
-    if queued[c] or queued[e] or _is_ghost(tv, e >> 2):
-        return sp
-    queued[c] = 1
-    stack[sp] = c
-    return sp + 1
-
-
-@njit(cache=True, inline="always")
-def _lawson(pts, tv, tn, ntri, stack, queued, stats, incircle, log=None):
-    """Flip illegal edges of the ghost-closed triangulation until none is left."""
-    sp = 0
-    for t in range(ntri):
-        if _is_ghost(tv, t):
-            continue
-        for k in range(3):
-            c = 4 * t + k
-            if c < tn[c]:
-                sp = _push(tn, tv, c, stack, sp, queued)
-    n_incircle = 0
-    n_exact = 0
-    flips = 0
-    tested = 0
-    while sp > 0:
-        sp -= 1
-        c = stack[sp]
-        queued[c] = 0
-        e = tn[c]
-        u = e >> 2
-        # why: a corner keeps its flag while flips rename its edge; it may name a hull edge now
-        if _is_ghost(tv, u):
-            continue
-        t = c >> 2
-        k = c - 4 * t
-        a = tv[c]
-        b = tv[4 * t + nxt(k)]
-        x = tv[4 * t + prv(k)]
-        d = tv[e]
-        s, ex = incircle(pts[a, 0], pts[a, 1], pts[b, 0], pts[b, 1], pts[x, 0], pts[x, 1],
-                         pts[d, 0], pts[d, 1])
-        n_incircle += 1
-        n_exact += ex
-        tested += 1
-        legalize(log, NONE, tv, c, s > 0.0)
-        if s > 0.0:
-            # t = (a, b, d) with a at k, u = (d, x, a): the four outer edges may be illegal
-            edge_begin(log, K_FLIP, NONE, tv, tn, c)
-            j2 = flip(tv, tn, c)
-            flip_end(log, tv, c, j2)
-            flips += 1
-            sp = _push(tn, tv, c, stack, sp, queued)               # b-d
-            sp = _push(tn, tv, 4 * t + prv(k), stack, sp, queued)  # a-b
-            sp = _push(tn, tv, j2, stack, sp, queued)              # d-x
-            sp = _push(tn, tv, e, stack, sp, queued)               # x-a
-    stats[S_INCIRCLE] += n_incircle
-    stats[S_INCIRCLE_EXACT] += n_exact
-    stats[S_FLIPS] += flips
-    stats[S_TESTED] += tested
-    stats[S_CREATED] += 2 * flips
-    stats[S_DESTROYED] += 2 * flips
-
-
 # one entry point per pair of predicate helpers, as in incremental.py
 @njit(cache=True, _nrt=False)
 def triangulate_ordinary(pts, tv, tn, stack, queued, stats):
@@ -304,7 +222,7 @@ def triangulate_ordinary(pts, tv, tn, stack, queued, stats):
     entry per corner. Returns ``(status, ntri)``. Precondition: ``points_are_ordinary``."""
     status, ntri = _lexicographic(pts, tv, tn, stack, stats, _orient_ordinary)
     if status == OK:
-        _lawson(pts, tv, tn, ntri, stack, queued, stats, _incircle_ordinary)
+        lawson(pts, tv, tn, ntri, stack, queued, stats, _incircle_ordinary, 0, pts.shape[0])
     return status, ntri
 
 
@@ -313,7 +231,7 @@ def triangulate_any(pts, tv, tn, stack, queued, stats):
     """``triangulate_ordinary`` for any finite input (guarded filters, big integers)."""
     status, ntri = _lexicographic(pts, tv, tn, stack, stats, _orient_any)
     if status == OK:
-        _lawson(pts, tv, tn, ntri, stack, queued, stats, _incircle_any)
+        lawson(pts, tv, tn, ntri, stack, queued, stats, _incircle_any, 0, pts.shape[0])
     return status, ntri
 
 
@@ -322,12 +240,20 @@ def triangulate_traced(pts, tv, tn, stack, queued, stats, log):
     """``triangulate_any`` filling the event ``log`` (see ``incremental.triangulate_traced``)."""
     status, ntri = _lexicographic(pts, tv, tn, stack, stats, orient_call, log)
     if status == OK:
-        _lawson(pts, tv, tn, ntri, stack, queued, stats, incircle_call, log)
+        lawson(pts, tv, tn, ntri, stack, queued, stats, incircle_call, 0, pts.shape[0], log)
     return status, ntri
 
 
-@njit(cache=True)
-def _sweep_only(pts, tv, tn, stack, stats):
+@njit(cache=True, _nrt=False)
+def lexicographic_ordinary(pts, tv, tn, stack, stats):
+    """Step 1 alone: ``_lexicographic`` with the "ordinary" predicates (precondition:
+    ``points_are_ordinary``). Returns ``(status, ntri)``."""
+    return _lexicographic(pts, tv, tn, stack, stats, _orient_ordinary)
+
+
+@njit(cache=True, _nrt=False)
+def lexicographic_any(pts, tv, tn, stack, stats):
+    """``lexicographic_ordinary`` for any finite input."""
     return _lexicographic(pts, tv, tn, stack, stats, _orient_any)
 
 
@@ -339,23 +265,20 @@ def lexicographic_triangulation(pts):
     cap = max(2 * spts.shape[0], 4)
     tv = np.empty(4 * cap, dtype=np.int32)
     tn = np.empty(4 * cap, dtype=np.int32)
-    status, ntri = _sweep_only(spts, tv, tn, np.empty(4 * cap, dtype=np.int32),
-                               np.zeros(len(STAT_NAMES), dtype=np.int64))
+    status, ntri = lexicographic_any(spts, tv, tn, np.empty(4 * cap, dtype=np.int32),
+                                     np.zeros(len(STAT_NAMES), dtype=np.int64))
     if status != OK:
         return None
     return public_arrays(tv, tn, ntri, labels)
 
 
-def public_arrays(tv, tn, ntri, labels):
-    """``(triangles, neighbors, hull)`` in input rows from the ghost-closed arrays."""
-    m = count_real(tv, ntri)
-    triangles = np.empty((m, 3), dtype=np.int32)
-    neighbors = np.empty((m, 3), dtype=np.int32)
-    hull = extract(tv, tn, ntri, labels, triangles, neighbors, np.empty(ntri, dtype=np.int32))
-    return triangles, neighbors, hull
+def public_arrays(tv, tn, ntri, labels, workers=1):
+    """``(triangles, neighbors, hull)`` in input rows from the ghost-closed arrays, on
+    ``workers`` threads (see ``sweephull_extract``; the same arrays for any number)."""
+    return extract_public(tv, tn, ntri, labels, workers)
 
 
-def triangulate(pts, log=None):
+def triangulate(pts, log=None, workers=None):
     """Delaunay triangulation by Lawson's flips from the lexicographic triangulation.
 
     The calling convention of the build modules (see ``triangulation._algorithm``): ``pts``
@@ -363,7 +286,10 @@ def triangulate(pts, log=None):
     stats)`` in input rows. ``stats`` adds ``sweep_flips`` (ghost flips of the sweep, which
     attach the new point to the hull edges it sees) and ``edges_tested`` to the common
     counters; ``flips`` counts Lawson's flips only. ``log``: an event log to fill
-    (``tracelog``), in input rows.
+    (``tracelog``), in input rows. ``workers``: threads (None: the usable cores, at most
+    2) for Lawson's flips on the two halves of the points from ``flip_lawson.SIDES_MIN``
+    points on (see ``flip_lawson``; the trace runs the single loop) and for the extraction
+    of the public arrays; the arrays do not depend on it.
     """
     spts, labels, dup_rows = sorted_distinct(pts)
     m = spts.shape[0]
@@ -373,18 +299,28 @@ def triangulate(pts, log=None):
     stack = np.empty(4 * cap, dtype=np.int32)
     queued = np.zeros(4 * cap, dtype=np.uint8)
     counters = np.zeros(len(STAT_NAMES), dtype=np.int64)
-    build = triangulate_ordinary if points_are_ordinary(spts) else triangulate_any
-    if log is None:
-        status, ntri = build(spts, tv, tn, stack, queued, counters)
-    else:
+    ordinary = points_are_ordinary(spts)
+    workers = usable_workers(workers)
+    if log is not None:
+        # the trace runs the single loop (the same triangles)
         status, ntri = triangulate_traced(spts, tv, tn, stack, queued, counters, log)
         relabel(log, labels)
+    elif m < flip_lawson.SIDES_MIN:
+        build = triangulate_ordinary if ordinary else triangulate_any
+        status, ntri = build(spts, tv, tn, stack, queued, counters)
+    else:
+        sweep = lexicographic_ordinary if ordinary else lexicographic_any
+        status, ntri = sweep(spts, tv, tn, stack, counters)
+        del stack
+        if status == OK:
+            flip_lawson.lawson_sides(spts, tv, tn, ntri, queued, counters, ordinary, run_tasks,
+                                     workers)
     if status < 0:
         raise RuntimeError("internal error: the sweep found no hull edge seen from a point")
     stats = {name: int(v) for name, v in zip(STAT_NAMES, counters)}
     stats["duplicates"] = int(pts.shape[0] - m)
     if status != OK:
         return status, None, None, None, dup_rows, stats
-    del stack, queued
-    triangles, neighbors, hull = public_arrays(tv, tn, ntri, labels)
+    del queued
+    triangles, neighbors, hull = public_arrays(tv, tn, ntri, labels, workers)
     return status, triangles, neighbors, hull, dup_rows, stats

@@ -27,6 +27,11 @@ points have equal distances, and runs of equal distances are sorted by (x, y)). 
 points on the line of a hull edge are never joined to it, so collinear hull points stay
 hull vertices. Performance: about twice the default's flips (5.7 against 3 per point on
 uniform input), as the radial front makes thin triangles.
+
+Modules: the seed and the order in ``sweephull_order.py``; from ``sweephull_halves.HALVES_MIN``
+points on, the halves left and right of the median x are swept on two threads and joined
+(``sweephull_halves.py``, ``sweephull_merge.py``); the public arrays are extracted on two
+threads (``sweephull_extract.py``).
 """
 import math
 
@@ -34,16 +39,17 @@ import numpy as np
 from numba import njit
 
 from ..mesh.topology import GHOST, flip, init_triangle, link, nxt, prv
-from .incremental import (ALL_COLLINEAR, OK, S_CREATED, S_DUPLICATES, S_FLIPS, S_INCIRCLE,
-                          S_INCIRCLE_EXACT, S_ORIENT, S_ORIENT_EXACT, SINGLE_POINT,
+from .incremental import (OK, S_CREATED, S_DUPLICATES, S_FLIPS, S_INCIRCLE,
+                          S_INCIRCLE_EXACT, S_ORIENT, S_ORIENT_EXACT,
                           STAT_NAMES as _INC_NAMES, _incircle_any, _incircle_ordinary,
-                          _orient_any, _orient_ordinary, count_real, extract, incircle_call,
-                          insert_vertex, orient_call, points_are_ordinary)
+                          _orient_any, _orient_ordinary, incircle_call, insert_vertex,
+                          orient_call, points_are_ordinary)
 from .tracelog import (ADDED, K_DUPLICATE, K_FLIP, NONE, REMOVED, edge_begin, event,
                        flip_end, hull_chain, legalize, relabel, slot)
 from .tracelog import start as log_start
-from .divide_conquer import sort_key_runs
-from .order import gather_rows
+from .sweephull_extract import extract_public, usable_workers
+from .sweephull_order import (bounds, circumcenter, distances, gather_into, seed_triangle,
+                              sorted_order, unit_scale)
 
 # counters after the default's (``incremental.STAT_NAMES``) in the stats array
 S_HULL_STEPS, S_HASH_PROBES, S_HULL_REMOVED, S_FALLBACK = range(len(_INC_NAMES),
@@ -51,116 +57,9 @@ S_HULL_STEPS, S_HASH_PROBES, S_HULL_REMOVED, S_FALLBACK = range(len(_INC_NAMES),
 STAT_NAMES = _INC_NAMES + ("hull_walk_steps", "hash_probes", "hull_vertices_removed",
                            "fallback_inserts")
 
-
-# ---------------------------------------------------------------------------------------
-# the seed and the order (floating point: they only change speed, never the result)
-def _unit_scale(xmin, xmax, ymin, ymax):
-    """A power of two bringing the largest coordinate magnitude near 1: the squared
-    distances below neither overflow nor underflow (exact scaling, only for the order)."""
-    big = max(-xmin, xmax, -ymin, ymax)
-    if big == 0.0:
-        return 1.0
-    return math.ldexp(1.0, -math.frexp(big)[1])
-
-
-@njit(cache=True, inline="always")
-def _seed(pts, scale, cx, cy, orient):
-    """The seed triangle: the point nearest ``(cx, cy)`` (the bounding box's centre, in
-    scaled coordinates), its nearest distinct point, and the point making with them the
-    smallest circumcircle (among those not collinear with them, exactly). Returns
-    ``(status, i0, i1, i2)`` counter-clockwise."""
-    n = pts.shape[0]
-    i0 = 0
-    best = np.inf
-    for i in range(n):
-        d = (pts[i, 0] * scale - cx) ** 2 + (pts[i, 1] * scale - cy) ** 2
-        if d < best:
-            best = d
-            i0 = i
-    ax = pts[i0, 0]
-    ay = pts[i0, 1]
-    i1 = -1
-    best = np.inf
-    for i in range(n):
-        if pts[i, 0] == ax and pts[i, 1] == ay:
-            continue
-        d = ((pts[i, 0] - ax) * scale) ** 2 + ((pts[i, 1] - ay) * scale) ** 2
-        if i1 < 0 or d < best:
-            best = d
-            i1 = i
-    if i1 < 0:
-        return SINGLE_POINT, i0, 0, 0
-    bx = pts[i1, 0]
-    by = pts[i1, 1]
-    i2 = -1
-    best = np.inf
-    for i in range(n):
-        r = _circumradius2(ax * scale, ay * scale, bx * scale, by * scale,
-                           pts[i, 0] * scale, pts[i, 1] * scale)
-        if r < best:
-            # the rounded radius may be finite for exactly collinear points: check
-            o, x = orient(ax, ay, bx, by, pts[i, 0], pts[i, 1])
-            if o != 0.0:
-                best = r
-                i2 = i
-    if i2 < 0:
-        # why: no finite rounded radius (nearly collinear points); any exact non-collinear
-        # third point will do, else the input is collinear
-        for i in range(n):
-            o, x = orient(ax, ay, bx, by, pts[i, 0], pts[i, 1])
-            if o != 0.0:
-                i2 = i
-                break
-    if i2 < 0:
-        return ALL_COLLINEAR, i0, i1, 0
-    o, x = orient(ax, ay, bx, by, pts[i2, 0], pts[i2, 1])
-    if o < 0.0:
-        return OK, i0, i2, i1
-    return OK, i0, i1, i2
-
-
-@njit(cache=True, inline="always")
-def _circumcenter_offset(ax, ay, bx, by, cx, cy):
-    """The circumcentre of a, b, c minus a, in floating point; ``(inf, inf)`` when the
-    rounded determinant is 0."""
-    dx = bx - ax
-    dy = by - ay
-    ex = cx - ax
-    ey = cy - ay
-    bl = dx * dx + dy * dy
-    cl = ex * ex + ey * ey
-    det = dx * ey - dy * ex
-    if det == 0.0:
-        return np.inf, np.inf
-    d = 0.5 / det
-    return (ey * bl - dy * cl) * d, (dx * cl - ex * bl) * d
-
-
-@njit(cache=True, inline="always")
-def _circumradius2(ax, ay, bx, by, cx, cy):
-    """Squared circumradius of a, b, c in floating point (inf when collinear)."""
-    x, y = _circumcenter_offset(ax, ay, bx, by, cx, cy)
-    return x * x + y * y
-
-
-@njit(cache=True)
-def _circumcenter(ax, ay, bx, by, cx, cy):
-    x, y = _circumcenter_offset(ax, ay, bx, by, cx, cy)
-    if x == np.inf:
-        # why: exactly non-collinear but rounded to collinear: any centre gives an order
-        return (ax + bx + cx) / 3.0, (ay + by + cy) / 3.0
-    return ax + x, ay + y
-
-
-@njit(cache=True)
-def _distances(pts, scale, cx, cy, i0, i1, i2, out):
-    """Squared distances from the centre (scaled coordinates); -1 for the seed, which goes
-    first."""
-    for i in range(pts.shape[0]):
-        out[i] = (pts[i, 0] * scale - cx) ** 2 + (pts[i, 1] * scale - cy) ** 2
-    out[i0] = -1.0
-    out[i1] = -1.0
-    out[i2] = -1.0
+# the seed and the order live in sweephull_order.py; these names stay for the tests
+_unit_scale = unit_scale
+_circumcenter = circumcenter
 
 
 @njit(cache=True, inline="always")
@@ -442,7 +341,7 @@ def _sweep(pts, scale, cx, cy, tv, tn, stack, stats, dup_of, hull_next, hull_pre
     return ntri
 
 
-@njit(cache=True, _nrt=False)
+@njit(cache=True, nogil=True, _nrt=False)
 def sweep_ordinary(pts, scale, cx, cy, tv, tn, stack, stats, dup_of, hull_next, hull_prev,
                    hull_ghost, table):
     """``_sweep`` with the "ordinary" predicates (precondition: ``points_are_ordinary``)."""
@@ -450,7 +349,7 @@ def sweep_ordinary(pts, scale, cx, cy, tv, tn, stack, stats, dup_of, hull_next, 
                   hull_ghost, table, _orient_ordinary, _incircle_ordinary)
 
 
-@njit(cache=True, _nrt=False)
+@njit(cache=True, nogil=True, _nrt=False)
 def sweep_any(pts, scale, cx, cy, tv, tn, stack, stats, dup_of, hull_next, hull_prev,
               hull_ghost, table):
     """``_sweep`` for any finite input (guarded filters, big integers)."""
@@ -466,84 +365,98 @@ def sweep_traced(pts, scale, cx, cy, tv, tn, stack, stats, dup_of, hull_next, hu
                   hull_ghost, table, orient_call, incircle_call, log)
 
 
-@njit(cache=True)
+@njit(cache=True, nogil=True)
 def _seed_ordinary(pts, scale, cx, cy):
-    return _seed(pts, scale, cx, cy, _orient_ordinary)
+    return seed_triangle(pts, scale, cx, cy, _orient_ordinary)
 
 
-@njit(cache=True)
+@njit(cache=True, nogil=True)
 def _seed_any(pts, scale, cx, cy):
-    return _seed(pts, scale, cx, cy, _orient_any)
+    return seed_triangle(pts, scale, cx, cy, _orient_any)
 
 
-def triangulate(pts, log=None):
+def sweep_points(pts, ordinary, spts, tv, tn, dup_of, hull_next, hull_prev, hull_ghost,
+                 stats, log=None):
+    """Seed, order and sweep the (n, 2) ``pts``: ``spts`` receives them in sweep order,
+    ``tv`` / ``tn`` (room for 2n triangles) the ghost-closed triangulation, ``dup_of`` (all
+    -1) the duplicates, ``hull_*`` the hull lists, in sorted positions; the counters go to
+    ``stats``. Returns ``(status, ntri, order)``, ``order[i]`` the row of ``pts`` at
+    position ``i``. The kernels release the GIL (the halves run this on two threads)."""
+    n = pts.shape[0]
+    xmin, xmax, ymin, ymax = bounds(pts)
+    scale = unit_scale(xmin, xmax, ymin, ymax)
+    seed = _seed_ordinary if ordinary else _seed_any
+    status, i0, i1, i2 = seed(pts, scale, (0.5 * xmin + 0.5 * xmax) * scale,
+                              (0.5 * ymin + 0.5 * ymax) * scale)
+    if status != OK:
+        return status, 0, None
+    cx, cy = circumcenter(pts[i0, 0] * scale, pts[i0, 1] * scale, pts[i1, 0] * scale,
+                          pts[i1, 1] * scale, pts[i2, 0] * scale, pts[i2, 1] * scale)
+    dist = np.empty(n, dtype=np.float64)
+    distances(pts, scale, cx, cy, i0, i1, i2, dist)
+    # by distance, equal distances in (x, y) order so that equal points come in a row;
+    # the seed first (its distances are -1), counter-clockwise
+    order = sorted_order(dist, pts)
+    del dist
+    order[:3] = (i0, i1, i2)
+    gather_into(pts, order, spts)
+    stack = np.empty(n + 8, dtype=np.int32)
+    table = np.empty(max(int(math.ceil(math.sqrt(n))), 1), dtype=np.int32)
+    if log is None:
+        sweep = sweep_ordinary if ordinary else sweep_any
+        ntri = sweep(spts, scale, cx, cy, tv, tn, stack, stats, dup_of, hull_next, hull_prev,
+                     hull_ghost, table)
+    else:
+        ntri = sweep_traced(spts, scale, cx, cy, tv, tn, stack, stats, dup_of, hull_next,
+                            hull_prev, hull_ghost, table, log)
+    return OK, ntri, order
+
+
+def triangulate(pts, log=None, workers=None):
     """Sweep-hull Delaunay triangulation of validated (n, 2) float64 points, in the calling
     convention of ``triangulation._algorithm``; ``log``: an event log to fill
-    (``tracelog``), in input rows.
+    (``tracelog``), in input rows; ``workers``: threads (None: the usable cores, at most
+    2). From ``sweephull_halves.HALVES_MIN`` points on (and without ``log``) the two halves
+    left and right of the median x are swept on two threads and joined
+    (``sweephull_halves``); the arrays do not depend on ``workers``.
 
     ``stats``: the default's counters (``flips``: Lawson flips; ``walk_steps``: the
     fallback walks' steps; ``triangles_created``: four for the seed, per point one per
     hull edge it sees plus two ghosts, two per flip), ``triangles_destroyed``
     (``triangles_created`` minus the triangles, ghosts included, at the end),
     ``hull_walk_steps`` (hull edges tested to find one the point sees), ``hash_probes``,
-    ``hull_vertices_removed`` (one per seen edge beyond the first) and
-    ``fallback_inserts``."""
+    ``hull_vertices_removed`` (one per seen edge beyond the first), ``fallback_inserts``
+    and ``pieces`` (the sweeps: 1 or 2); with two, ``join_triangles`` (of the gap between
+    the halves) and ``join_flips`` (included in ``flips``)."""
+    from . import sweephull_halves    # why here: it calls sweep_points of this module
     n = pts.shape[0]
-    xmin, xmax = float(pts[:, 0].min()), float(pts[:, 0].max())
-    ymin, ymax = float(pts[:, 1].min()), float(pts[:, 1].max())
-    scale = _unit_scale(xmin, xmax, ymin, ymax)
-    stats_arr = np.zeros(len(STAT_NAMES), dtype=np.int64)
+    workers = usable_workers(workers)
     ordinary = points_are_ordinary(pts)
-    seed = _seed_ordinary if ordinary else _seed_any
-    status, i0, i1, i2 = seed(pts, scale, (0.5 * xmin + 0.5 * xmax) * scale,
-                              (0.5 * ymin + 0.5 * ymax) * scale)
     dup_rows = np.full(n, -1, dtype=np.int64)
-
-    def named(arr, extra):
-        out = {name: int(v) for name, v in zip(STAT_NAMES, arr)}
-        out.update(extra)
-        return out
-    if status != OK:
-        return status, None, None, None, dup_rows, named(stats_arr, {"triangles_destroyed": 0})
-    cx, cy = _circumcenter(pts[i0, 0] * scale, pts[i0, 1] * scale, pts[i1, 0] * scale,
-                           pts[i1, 1] * scale, pts[i2, 0] * scale, pts[i2, 1] * scale)
-    dist = np.empty(n, dtype=np.float64)
-    _distances(pts, scale, cx, cy, i0, i1, i2, dist)
-    order = np.argsort(dist, kind="quicksort")
-    # the seed first (its distances are -1), counter-clockwise
-    order[:3] = (i0, i1, i2)
-    spts = gather_rows(pts, order)
-    _distances(spts, scale, cx, cy, 0, 1, 2, dist)          # now in sorted order
-    within = np.arange(n)
-    if sort_key_runs(spts, dist, within, 3):
-        # why: equal distances, in (x, y) order so that equal points come in a row
-        order = order[within]
-        spts = gather_rows(pts, order)
-    del dist, within
+    if log is None and n >= sweephull_halves.HALVES_MIN:
+        result = sweephull_halves.triangulate_halves(pts, ordinary, workers)
+        if result is not None:
+            return result
+    stats_arr = np.zeros(len(STAT_NAMES), dtype=np.int64)
     cap = max(2 * n, 4)
     tv = np.empty(4 * cap, dtype=np.int32)
     tn = np.empty(4 * cap, dtype=np.int32)
-    stack = np.empty(n + 8, dtype=np.int32)
+    spts = np.empty((n, 2), dtype=np.float64)
     dup_of = np.full(n, -1, dtype=np.int32)
-    hull_next = np.empty(n, dtype=np.int32)
-    hull_prev = np.empty(n, dtype=np.int32)
-    hull_ghost = np.empty(n, dtype=np.int32)
-    table = np.empty(max(int(math.ceil(math.sqrt(n))), 1), dtype=np.int32)
-    sweep = sweep_ordinary if ordinary else sweep_any
-    if log is None:
-        ntri = sweep(spts, scale, cx, cy, tv, tn, stack, stats_arr, dup_of, hull_next,
-                     hull_prev, hull_ghost, table)
-    else:
-        ntri = sweep_traced(spts, scale, cx, cy, tv, tn, stack, stats_arr, dup_of, hull_next,
-                            hull_prev, hull_ghost, table, log)
+    hull = [np.empty(n, dtype=np.int32) for _ in range(3)]
+    status, ntri, order = sweep_points(pts, ordinary, spts, tv, tn, dup_of, *hull, stats_arr,
+                                       log)
+    stats = {name: int(v) for name, v in zip(STAT_NAMES, stats_arr)}
+    stats["pieces"] = 1
+    if status != OK:
+        stats["triangles_destroyed"] = 0
+        return status, None, None, None, dup_rows, stats
+    if log is not None:
         relabel(log, order)
-    del stack, hull_next, hull_prev, hull_ghost
-    m = count_real(tv, ntri)
-    triangles = np.empty((m, 3), dtype=np.int32)
-    neighbors = np.empty((m, 3), dtype=np.int32)
+    del hull, spts
     labels = order.astype(np.int32)
-    hull = extract(tv, tn, ntri, labels, triangles, neighbors, np.empty(ntri, dtype=np.int32))
+    triangles, neighbors, hull = extract_public(tv, tn, ntri, labels, workers)
     hits = np.nonzero(dup_of >= 0)[0]
-    dup_rows[order[hits]] = order[dup_of[hits]]
-    stats = named(stats_arr, {"triangles_destroyed": int(stats_arr[S_CREATED]) - int(ntri)})
+    dup_rows[labels[hits]] = labels[dup_of[hits]]
+    stats["triangles_destroyed"] = stats["triangles_created"] - int(ntri)
     return OK, triangles, neighbors, hull, dup_rows, stats

@@ -18,10 +18,11 @@ interleaved rounds. The load average is printed before and after (the machine is
 two threads only help when two cores are free).
 
 ``--phases`` then profiles one more run of each case: wall and this thread's CPU time of
-the vertices' triangulation, the segment insertion and the rest (carving the outside and
-holes, the public arrays), and for the two-threaded build the critical path (per step the
-longer of the two threads' CPU times, plus the serial part), which is what two free cores
-would give.
+the vertices' triangulation, the segment insertion, the carving (the outside, holes,
+regions: ``CARVING``), the extraction of the public arrays (``EXTRACTION``, two-threaded
+from ``constrain.extract.PARALLEL_MIN`` slots) and the rest, and for the two-threaded build
+the critical path (per step the longer of the two threads' CPU times, plus the serial
+part), which is what two free cores would give.
 
     python benchmarks/bench_cdt.py --sizes 1e5 1e6 --repeat 5 [--one-thread] [--phases]
 """
@@ -34,7 +35,7 @@ import numpy as np
 
 import pydelaunay
 from pydelaunay.build import parallel
-from pydelaunay.constrain import cdt
+from pydelaunay.constrain import cdt, regions
 from pydelaunay.triangulation import mesh as mesh_module
 
 
@@ -83,6 +84,12 @@ def run_one_thread(v, s, hull):
         cdt.WORKERS = old
 
 
+# the kernels timed as "carving" (the outside, even-odd, holes, regions) and "extraction" (the
+# public arrays: numbering, filling, the hull); the CPU column counts this thread only
+CARVING = ("flood", "flood_outside", "label_components", "component_edges", "first_ghost")
+EXTRACTION = ("number_kept", "fill_kept_parts", "hull_loop")
+
+
 def load():
     return "load average " + " ".join(f"{x:.2f}" for x in os.getloadavg())
 
@@ -106,39 +113,43 @@ def phases(v, s, hull):
         steps.append(spent)
         return out
 
-    def wrap(name):
-        real = getattr(mesh_module, name)
+    def wrap(module, name, label):
+        real = getattr(module, name)
 
         def call(*a, **k):
             w0, c0 = time.perf_counter(), time.thread_time()
             out = real(*a, **k)
-            wall[name] = time.perf_counter() - w0
-            cpu[name] = time.thread_time() - c0
+            wall[label] = wall.get(label, 0.0) + time.perf_counter() - w0
+            cpu[label] = cpu.get(label, 0.0) + time.thread_time() - c0
             return out
         return real, call
 
-    names = ("triangulate_vertices", "insert")
-    saved = {}
+    targets = [(mesh_module, "triangulate_vertices", "vertices"),
+               (mesh_module, "insert", "segments")]
+    targets += [(regions, name, "carving") for name in CARVING]
+    targets += [(regions, name, "extraction") for name in EXTRACTION]
+    saved = []
     try:
         parallel._run = run
-        for name in names:
-            saved[name], call = wrap(name)
-            setattr(mesh_module, name, call)
+        for module, name, label in targets:
+            real, call = wrap(module, name, label)
+            saved.append((module, name, real))
+            setattr(module, name, call)
         w0, c0 = time.perf_counter(), time.thread_time()
         run_ours(v, s, hull)
         total_w, total_c = time.perf_counter() - w0, time.thread_time() - c0
     finally:
         parallel._run = real_run
-        for name, real in saved.items():
-            setattr(mesh_module, name, real)
-    rest_w = total_w - sum(wall.values())
-    rest_c = total_c - sum(cpu.values())
-    text = (f"  phases (wall / CPU s): vertices {wall[names[0]]:.3f} / {cpu[names[0]]:.3f}, "
-            f"segments {wall['insert']:.3f} / {cpu['insert']:.3f}, rest {rest_w:.3f} / "
-            f"{rest_c:.3f}, total {total_w:.3f} / {total_c:.3f}")
+        for module, name, real in saved:
+            setattr(module, name, real)
+    text = "  phases (wall / CPU s):"
+    for label in ("vertices", "segments", "carving", "extraction"):
+        text += f" {label} {wall.get(label, 0.0):.3f} / {cpu.get(label, 0.0):.3f},"
+    text += (f" rest {total_w - sum(wall.values()):.3f} / {total_c - sum(cpu.values()):.3f},"
+             f" total {total_w:.3f} / {total_c:.3f}")
     if steps:
         # this thread's CPU outside the threaded steps, plus the longer task of each step
-        serial = cpu[names[0]] - sum(t[0] for t in steps)
+        serial = cpu["vertices"] - sum(t[0] for t in steps)
         path = serial + sum(max(t) for t in steps)
         text += (f"; two-threaded build: critical path {path:.3f} s (serial {serial:.3f}, "
                  f"steps " + ", ".join("/".join(f"{x:.3f}" for x in t) for t in steps) + ")")

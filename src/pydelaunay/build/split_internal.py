@@ -216,7 +216,7 @@ def _convert(points, capacity, pool):
                           spts, labels, halves.starts[1], halves.nv[0], halves.nv[1], dup_of)
     stats = dict(halves.stats)
     stats["triangles_created"] = ntri
-    # (int64 like the incremental path's insertion order: one compiled variant downstream)
-    return dict(pts=spts, labels=labels.astype(np.int64), tv=tv, tn=tn, tc=tc, ntri=ntri,
+    # (int32 as the incremental path's labels: one compiled variant downstream, no copy)
+    return dict(pts=spts, labels=labels, tv=tv, tn=tn, tc=tc, ntri=ntri,
                 vt=vt, dup_of=dup_of, dup_rows=halves.dup_rows, ordinary=halves.ordinary,
                 stats=stats)

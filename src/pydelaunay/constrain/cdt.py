@@ -18,6 +18,7 @@ from ..build.incremental import OK, STAT_NAMES, build_internal, points_are_ordin
 from ..build.order import gather_rows, insertion_order
 from ..build.split_internal import build_split_internal
 from . import segments as seg_kernel
+from .crossing import STAT_NAMES as SEGMENT_STATS
 from .edit import NEED_ROOM, TOO_MANY_STEPS, vertex_corners
 
 # crossings within this fraction of the longer segment's length of an endpoint snap to it
@@ -93,6 +94,13 @@ def _work_items(segments, order, dup_of, wa, wb, ws):
         ws[q] = s
 
 
+def _workers(workers):
+    """``workers``, else ``WORKERS``, else the number of cores."""
+    if workers is None:
+        workers = WORKERS if WORKERS is not None else (os.cpu_count() or 1)
+    return workers
+
+
 def _grow(a, size, fill=None):
     out = np.empty((size,) + a.shape[1:], dtype=a.dtype)
     out[:a.shape[0]] = a
@@ -125,8 +133,7 @@ def triangulate_vertices(points, nseg=0, workers=None):
     the input, the incremental build runs."""
     n = points.shape[0]
     capv = n + max(16, nseg // 16)
-    if workers is None:
-        workers = WORKERS if WORKERS is not None else (os.cpu_count() or 1)
+    workers = _workers(workers)
     if workers > 1 and n >= max(PARALLEL_MIN, 4):
         got = build_split_internal(points, capv, workers)
         if got is not None:
@@ -136,6 +143,7 @@ def triangulate_vertices(points, nseg=0, workers=None):
                             got["dup_of"])
     order = insertion_order(points)
     spts = gather_rows(points, order)
+    order = order.astype(np.int32)
     status, tv, tn, ntri, dup_of, counters = build_internal(spts, capacity=capv)
     stats = {name: int(v) for name, v in zip(STAT_NAMES, counters)}
     dup_rows = np.full(n, -1, dtype=np.int64)
@@ -179,7 +187,7 @@ def insert(I, segments, snap=SNAP):
     bend_s = np.empty(64, dtype=np.int32)
     nbend = 0
     rng = np.array([0x9E3779B97F4A7C15], dtype=np.uint64)
-    sstats = np.zeros(len(seg_kernel.STAT_NAMES), dtype=np.int64)
+    sstats = np.zeros(len(SEGMENT_STATS), dtype=np.int64)
     flush = 2.0 ** -180 if ordinary else 0.0
     nv = n
     budget = 64 * (nseg + n) + 1024
@@ -212,8 +220,9 @@ def insert(I, segments, snap=SNAP):
         if nbend + 2 > bend_v.shape[0]:      # (only when full: doubling every round would
             size = 2 * bend_v.shape[0] + 64   # outgrow the mesh exponentially)
             bend_v, bend_s = _grow(bend_v, size), _grow(bend_s, size)
-    stats.update({name: int(v) for name, v in zip(seg_kernel.STAT_NAMES, sstats)})
-    I.labels = np.concatenate([order[:n].astype(np.int32), np.arange(n, nv, dtype=np.int32)])
+    stats.update({name: int(v) for name, v in zip(SEGMENT_STATS, sstats)})
+    # (the labels of the crossing vertices are their own rows; none added: no copy)
+    I.labels = order if nv == n else np.concatenate([order, np.arange(n, nv, dtype=np.int32)])
     I.bends = np.stack([bend_v[:nbend], bend_s[:nbend]], axis=1)
     I.pieces = pieces
     I.segment_ends = np.stack([sa, sb], axis=1)

@@ -15,6 +15,11 @@ from numba import njit
 from ..mesh.topology import GHOST, nxt, prv
 from ..build.incremental import _orient_any, _orient_ordinary
 from .edit import locate
+from . import extract
+
+# the public arrays of the kept triangles (used by triangulation.mesh)
+number_kept = extract.number_kept
+fill_kept_parts = extract.fill_kept_parts
 
 
 @njit(cache=True)
@@ -133,11 +138,10 @@ def hull_loop(tv, tn, ntri, labels, nv):
     return hull
 
 
-@njit(cache=True)
-def flood(tv, tn, tc, ntri, seed, state, value, queue):
-    """Give ``state[t] = value`` to the slots reachable from slot ``seed`` through
-    unconstrained edges that still have state 0 (``seed`` itself whatever its state).
-    Returns ``(slots reached, whether a ghost was among them)``."""
+@njit(_nrt=False, inline="always")
+def _flood(tv, tn, tc, seed, state, value, queue, detect):
+    """The body of :func:`flood`; ``detect``: whether to test each slot for a ghost (a
+    constant in each entry point)."""
     state[seed] = value
     queue[0] = seed
     head = 0
@@ -146,7 +150,8 @@ def flood(tv, tn, tc, ntri, seed, state, value, queue):
     while head < tail:
         t = queue[head]
         head += 1
-        if tv[4 * t] == GHOST or tv[4 * t + 1] == GHOST or tv[4 * t + 2] == GHOST:
+        if detect and not ghost and (tv[4 * t] == GHOST or tv[4 * t + 1] == GHOST
+                                     or tv[4 * t + 2] == GHOST):
             ghost = True
         for k in range(3):
             c = 4 * t + k
@@ -160,73 +165,58 @@ def flood(tv, tn, tc, ntri, seed, state, value, queue):
     return tail, ghost
 
 
-@njit(cache=True)
-def number_kept(tv, ntri, state, newid):
-    """``newid[t]``: the public number of each real slot whose state is not 1 (removed),
-    else -1. Returns the count and the number of ghost slots."""
-    m = 0
-    ghosts = 0
-    for t in range(ntri):
-        if tv[4 * t] == GHOST or tv[4 * t + 1] == GHOST or tv[4 * t + 2] == GHOST:
-            newid[t] = -1
-            ghosts += 1
-        elif state[t] != 1:
-            newid[t] = m
-            m += 1
-        else:
-            newid[t] = -1
-    return m, ghosts
+@njit(cache=True, _nrt=False)
+def flood(tv, tn, tc, ntri, seed, state, value, queue):
+    """Give ``state[t] = value`` to the slots reachable from slot ``seed`` through
+    unconstrained edges that still have state 0 (``seed`` itself whatever its state).
+    Returns ``(slots reached, whether a ghost was among them)``."""
+    return _flood(tv, tn, tc, seed, state, value, queue, True)
 
 
-@njit(cache=True)
-def fill_kept_parts(tv, tn, tc, ntri, comp, newid, labels, attr_comp, area_comp, nseg,
-                    triangles, neighbors, edge_segment, attributes, max_area, seg_out,
-                    origin_out):
-    """The public arrays of the kept triangles (``newid``; vertices relabelled by
-    ``labels``, neighbours -1 across removed or ghost triangles), their region attribute and
-    area bound (``attr_comp[comp[t]]``, ``area_comp[comp[t]]``), and the kept subsegments
-    numbered in groups by segment (``seg_out`` has room for all). Returns their number."""
-    start = np.zeros(nseg + 1, dtype=np.int64)
-    # the corners of the kept subsegments, one per edge (seg_out has a row for each)
-    marked = np.empty(seg_out.shape[0], dtype=np.int64)
-    nmarked = 0
-    for t in range(ntri):
-        i = newid[t]
-        if i < 0:
-            continue
-        attributes[i] = attr_comp[comp[t]]
-        max_area[i] = area_comp[comp[t]]
-        for k in range(3):
-            c = 4 * t + k
-            triangles[i, k] = labels[tv[c]]
-            u = newid[tn[c] >> 2]
-            neighbors[i, k] = u
-            edge_segment[i, k] = -1
-            s = tc[c]
-            if s >= 0 and (u < 0 or i < u):
-                start[s + 1] += 1
-                marked[nmarked] = c
-                nmarked += 1
-    for s in range(nseg):
-        start[s + 1] += start[s]
-    # in slot order, so the subsegments of each segment keep the order of the slots
-    for q in range(nmarked):
-        c = marked[q]
-        t = c >> 2
-        k = c - 4 * t
-        i = newid[t]
-        s = tc[c]
-        e = tn[c]
-        u = newid[e >> 2]
-        r = start[s]
-        start[s] += 1
-        seg_out[r, 0] = labels[tv[4 * t + nxt(k)]]
-        seg_out[r, 1] = labels[tv[4 * t + prv(k)]]
-        origin_out[r] = s
-        edge_segment[i, k] = r
-        if u >= 0:
-            edge_segment[u, e & 3] = r
-    return start[nseg - 1] if nseg > 0 else 0
+@njit(cache=True, nogil=True, _nrt=False)
+def _flood_plain(tv, tn, tc, seed, state, value, queue):
+    return _flood(tv, tn, tc, seed, state, value, queue, False)[0]
+
+
+@njit(cache=True, nogil=True, _nrt=False)
+def _far_ghost(tv, tn, g, limit):
+    """The ghost slot half way round the ring of ghosts from ghost slot ``g`` (each ghost
+    is linked to the next across its edge to the ghost vertex; ``limit`` bounds the ring)."""
+    h = 0
+    t = g
+    far = g
+    for _ in range(limit):
+        k = 0
+        while tv[4 * t + k] != GHOST:
+            k += 1
+        t = tn[4 * t + prv(k)] >> 2
+        h += 1
+        if h % 2 == 0:                       # far trails at half the distance
+            k = 0
+            while tv[4 * far + k] != GHOST:
+                k += 1
+            far = tn[4 * far + prv(k)] >> 2
+        if t == g:
+            break
+    return far
+
+
+def flood_outside(tv, tn, tc, ntri, ghost, state, value, queue):
+    """:func:`flood` from the ghost slot ``ghost`` (the outside), without the ghost test.
+
+    From ``extract.PARALLEL_MIN`` slots two floods run on two threads, one from ``ghost``
+    and one from the ghost half way round the hull (both in the outside, which the ring
+    of ghosts connects). They share ``state``: a slot either reaches first is claimed
+    (both write the same value, and a slot both claim at once is only expanded twice),
+    so the slots given ``value`` are the same for any timing and thread count. ``queue``
+    serves the first flood; returns nothing."""
+    if ntri < extract.PARALLEL_MIN:
+        _flood_plain(tv, tn, tc, ghost, state, value, queue)
+        return
+    far = int(_far_ghost(tv, tn, ghost, ntri))
+    other = np.empty(ntri, dtype=np.int32)
+    extract.run_pair(lambda: _flood_plain(tv, tn, tc, ghost, state, value, queue),
+                     lambda: _flood_plain(tv, tn, tc, far, state, value, other), True)
 
 
 @njit(cache=True)

@@ -39,7 +39,7 @@ def _classify(I, hole_pts, region_rows, convex_hull, fill, toggles):
         state = np.where(keep[comp], 0, 1).astype(np.int32)
     elif not convex_hull:
         # Triangle without -c: eat from the outside up to the segments
-        reg.flood(I.tv, I.tn, I.tc, I.ntri, ghost, state, 1, queue)
+        reg.flood_outside(I.tv, I.tn, I.tc, I.ntri, ghost, state, 1, queue)
     start = int(I.vt[0]) >> 2
     if reg.is_ghost(I.tv, start):
         start = int(np.nonzero(np.all(I.tv[:4 * I.ntri].reshape(-1, 4)[:, :3] >= 0,

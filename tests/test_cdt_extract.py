@@ -142,7 +142,7 @@ def test_flood_outside_is_the_flood_from_the_ghosts(monkeypatch, parallel):
     assert not regions.flood(I.tv, I.tn, I.tc, I.ntri, inner, a, 2, queue)[1]
 
 
-@njit
+@njit(cache=True)
 def _around_all(tv, tn, starts, targets, out):
     for i in range(starts.shape[0]):
         out[i] = lookup._edge_around(tv, tn, starts[i], targets[i], tv.shape[0] // 4)

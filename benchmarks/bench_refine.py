@@ -10,7 +10,10 @@ counts and the triangles kept for small input angles (``check()`` verifies every
 and with ``--insertions`` the triangle counts of every insertion strategy.
 
     python benchmarks/bench_refine.py --areas 1e-4 1e-5 1e-6 --repeat 3
-    python benchmarks/bench_refine.py --areas 1e-4 --insertions
+    python benchmarks/bench_refine.py --areas 1e-4 --insertions --counters
+
+A case of fewer than 1000 triangles (the wedge without an area bound: the fixed cost of a
+call) is timed 100 times as often.
 """
 import argparse
 import math
@@ -93,6 +96,9 @@ def main():
                     choices=("offcenter", "circumcenter", "centroid", "grid"))
     ap.add_argument("--insertions", action="store_true",
                     help="also print every insertion strategy's triangle count")
+    ap.add_argument("--counters", action="store_true",
+                    help="also print the refinement's counters per case (queue pops, stale "
+                         "entries, insertions, cavities that needed flips)")
     args = ap.parse_args()
     run_ours(square(), 20, 0.1)                       # compile
     cases = [(f"square a{a:g}", square(), a) for a in args.areas]
@@ -104,7 +110,9 @@ def main():
         mesh = run_ours(d, args.angle, area, args.insertion).check()
         ref = run_triangle(d, args.angle, area)
         ours, theirs = [], []
-        for _ in range(args.repeat):
+        # a call of a millisecond or less is timed many times (its fixed cost is the point)
+        small = mesh.triangles.shape[0] < 1000
+        for _ in range(args.repeat * (100 if small else 1)):
             t0 = time.perf_counter()
             run_ours(d, args.angle, area, args.insertion)
             t1 = time.perf_counter()
@@ -113,10 +121,21 @@ def main():
             ours.append(t1 - t0)
             theirs.append(t2 - t1)
         a, b = statistics.median(ours), statistics.median(theirs)
-        print(f"{name:14s} pydelaunay {mesh.triangles.shape[0]:>10,d} triangles {a:8.3f} s   "
-              f"Triangle {ref['triangles'].shape[0]:>10,d} triangles {b:8.3f} s   "
+        print(f"{name:14s} pydelaunay {mesh.triangles.shape[0]:>10,d} triangles {a:9.4f} s   "
+              f"Triangle {ref['triangles'].shape[0]:>10,d} triangles {b:9.4f} s   "
               f"ratio {a / b:5.2f}   small-angle triangles kept "
               f"{mesh.stats['refine_small_input_angles']:,}", flush=True)
+        if args.counters:
+            st = mesh.stats
+            inserted = st["refine_circumcenters"]
+            print(f"{'':14s} counters: {inserted:,} insertions, {st['refine_queue_pops']:,} "
+                  f"queue pops ({st['refine_stale_entries']:,} stale, "
+                  f"{st['refine_stale_entries'] / max(st['refine_queue_pops'], 1):.0%}), "
+                  f"{st['refine_encroaching_centers']:,} encroaching centres, "
+                  f"{st.get('conforming_splits', 0):,} subsegment splits, "
+                  f"{st['refine_flip_insertions']:,} insertions by flips, "
+                  f"{mesh.triangles.shape[0] / max(inserted, 1):.2f} triangles per insertion",
+                  flush=True)
         if args.insertions:
             counts = {}
             for how in ("offcenter", "circumcenter", "grid"):

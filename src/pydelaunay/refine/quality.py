@@ -1,4 +1,4 @@
-"""Quality criteria of Delaunay refinement and the bad-triangle priority queue.
+"""Quality criteria of Delaunay refinement (the queue they key is in ``queue.py``).
 
 A triangle is *bad* when its circumradius-to-shortest-edge ratio exceeds ``B`` (its smallest
 angle is below ``arcsin(1 / 2B)``: Miller, Talmor, Teng and Walkington's measure, the one
@@ -6,10 +6,6 @@ Ruppert's and Shewchuk's analyses bound) or its area exceeds the bound of its re
 measures are computed in floating point: they choose *which* triangle to refine and where
 to put a point, decisions whose rounding cannot make the mesh invalid; every combinatorial
 step after them is exact.
-
-The queue is a binary max-heap on the ratio whose entries remember the triangle's three
-vertices, so an entry whose slot has been reused since (a flip or split changed it) is
-recognised as stale and dropped when popped (Triangle's queue does the same, Shewchuk 1996).
 """
 import math
 
@@ -47,94 +43,6 @@ def ratio_area(pts, a, b, c):
     # R = |ab| |ac| |bc| / (4 area); ratio = R / shortest
     r = math.sqrt(lab * lac * lbc / shortest) / (4.0 * area)
     return r, area, shortest, opposite
-
-
-@njit(cache=True, inline="always")
-def heap_push(hkey, hslot, hv, nh, key, slot, a, b, c):
-    """Push an entry; returns the new size (room unchecked)."""
-    i = nh
-    nh += 1
-    while i > 0:
-        p = (i - 1) >> 1
-        if hkey[p] >= key:
-            break
-        hkey[i] = hkey[p]
-        hslot[i] = hslot[p]
-        hv[3 * i] = hv[3 * p]
-        hv[3 * i + 1] = hv[3 * p + 1]
-        hv[3 * i + 2] = hv[3 * p + 2]
-        i = p
-    hkey[i] = key
-    hslot[i] = slot
-    hv[3 * i] = a
-    hv[3 * i + 1] = b
-    hv[3 * i + 2] = c
-    return nh
-
-
-@njit(cache=True, inline="always")
-def _sift_down(hkey, hslot, hv, nh, i, key, slot, a, b, c):
-    """Put the entry ``(key, slot, a, b, c)`` at position ``i`` of a heap of ``nh``
-    entries, moving larger children up."""
-    while True:
-        j = 2 * i + 1
-        if j >= nh:
-            break
-        if j + 1 < nh and hkey[j + 1] > hkey[j]:
-            j += 1
-        if hkey[j] <= key:
-            break
-        hkey[i] = hkey[j]
-        hslot[i] = hslot[j]
-        hv[3 * i] = hv[3 * j]
-        hv[3 * i + 1] = hv[3 * j + 1]
-        hv[3 * i + 2] = hv[3 * j + 2]
-        i = j
-    hkey[i] = key
-    hslot[i] = slot
-    hv[3 * i] = a
-    hv[3 * i + 1] = b
-    hv[3 * i + 2] = c
-
-
-@njit(cache=True, inline="always")
-def heap_pop(hkey, hslot, hv, nh):
-    """Remove the top entry (``nh > 0``), returning ``(nh, key, slot, a, b, c)``."""
-    key = hkey[0]
-    slot = hslot[0]
-    a = hv[0]
-    b = hv[1]
-    c = hv[2]
-    nh -= 1
-    if nh > 0:
-        lk = hkey[nh]
-        ls = hslot[nh]
-        la = hv[3 * nh]
-        lb = hv[3 * nh + 1]
-        lc = hv[3 * nh + 2]
-        _sift_down(hkey, hslot, hv, nh, 0, lk, ls, la, lb, lc)
-    return nh, key, slot, a, b, c
-
-
-@njit(cache=True)
-def heap_compact(tv, hkey, hslot, hv, nh):
-    """Drop the stale entries (slot no longer holding the remembered vertices) and restore
-    the heap order (Floyd's bottom-up construction); returns the new size."""
-    m = 0
-    for i in range(nh):
-        t = hslot[i]
-        if tv[4 * t] == hv[3 * i] and tv[4 * t + 1] == hv[3 * i + 1] and \
-                tv[4 * t + 2] == hv[3 * i + 2]:
-            hkey[m] = hkey[i]
-            hslot[m] = t
-            hv[3 * m] = hv[3 * i]
-            hv[3 * m + 1] = hv[3 * i + 1]
-            hv[3 * m + 2] = hv[3 * i + 2]
-            m += 1
-    for i in range(m // 2 - 1, -1, -1):
-        _sift_down(hkey, hslot, hv, m, i, hkey[i], hslot[i], hv[3 * i], hv[3 * i + 1],
-                   hv[3 * i + 2])
-    return m
 
 
 @njit(cache=True, inline="always")

@@ -5,73 +5,19 @@ import warnings
 import numpy as np
 
 from ..build.incremental import ALL_COLLINEAR, OK, SINGLE_POINT
-from ..constrain import regions as reg
-from ..constrain.cdt import SNAP, check_segments, insert, triangulate_vertices
+from ..constrain.cdt import SNAP, insert, triangulate_vertices
 from ..constrain.conform import make_conforming
 from .attributes import Snapshot
 from .conformity import stay_conforming
 from .domain import DomainWarning, _centroid, _classify
+from .mesh_assemble import _assemble
 from .mesh_check import _MeshChecks
-from .points import Triangulation, _merge_duplicates, as_points
+from .mesh_input import (_check_refinable_extent, _float_table, _int_table, _segments,
+                         _with_hull_segments)
+from .points import Triangulation, as_points
 from .refinement import refine_domain, refinement_args
 
 __all__ = ["Mesh", "triangulate", "DomainWarning"]
-
-
-def _int_table(values, name, width, rows=None):
-    arr = np.asarray(values)
-    if arr.size == 0:
-        return np.empty((0, width), dtype=np.int64)
-    if arr.ndim == 1 and width == 1:
-        arr = arr[:, None]
-    if arr.ndim != 2 or arr.shape[1] != width:
-        raise ValueError(f"{name} must have shape (k, {width}); got shape {arr.shape}")
-    if arr.dtype.kind == "f":
-        bad = ~np.isfinite(arr) | (arr != np.round(arr))
-        if bad.any():
-            row = int(np.nonzero(bad.any(axis=1))[0][0])
-            raise ValueError(f"{name}[{row}] = {arr[row].tolist()} is not a pair of integer "
-                             "indices")
-    elif arr.dtype.kind not in "biu":
-        raise ValueError(f"{name} must contain integer indices, got dtype {arr.dtype}")
-    if rows is not None and arr.shape[0] != rows:
-        raise ValueError(f"{name} must have {rows} rows, one per {name.split('_')[0]}; got "
-                         f"{arr.shape[0]}")
-    return np.ascontiguousarray(arr, dtype=np.int64)
-
-
-def _float_table(values, name, widths):
-    if values is None:
-        return np.empty((0, widths[0]), dtype=np.float64)
-    arr = np.asarray(values, dtype=np.float64)
-    if arr.size == 0:
-        return np.empty((0, widths[0]), dtype=np.float64)
-    if arr.ndim == 1 and arr.size in widths:
-        arr = arr[None, :]
-    if arr.ndim != 2 or arr.shape[1] not in widths:
-        raise ValueError(f"{name} must have shape (k, {' or '.join(map(str, widths))}); got "
-                         f"shape {arr.shape}")
-    bad = ~np.isfinite(arr[:, :3])
-    if bad.any():
-        row = int(np.nonzero(bad.any(axis=1))[0][0])
-        raise ValueError(f"{name}[{row}] = {arr[row].tolist()} is not finite")
-    return np.ascontiguousarray(arr)
-
-
-def _segments(segments, points, dup_rows):
-    """Validated segments as input rows."""
-    n = points.shape[0]
-    seg = _int_table(segments if segments is not None else [], "segments", 2)
-    key = np.empty(seg.shape[0], dtype=np.int64)
-    code, i = check_segments(seg, n, dup_rows, key)
-    if code == 1:
-        raise ValueError(f"segments[{i}] = {seg[i].tolist()} refers to a vertex out of "
-                         f"range: there are {n} vertices (0 to {n - 1})")
-    if code == 2:
-        a, b = seg[i]
-        raise ValueError(f"segments[{i}] = ({a}, {b}) has zero length: vertices {a} and {b} "
-                         f"are both at {tuple(points[a].tolist())}")
-    return seg
 
 
 class Mesh(_MeshChecks, Triangulation):
@@ -443,7 +389,7 @@ def triangulate(vertices, segments=None, holes=None, regions=None, *, convex_hul
         classified = (state,) + tuple(classified[1:])
     else:
         classified = None
-    mesh = _assemble(internal, pts, seg, keep_rows, repeated, hole_pts, region_rows,
+    mesh = _assemble(Mesh, internal, pts, seg, keep_rows, repeated, hole_pts, region_rows,
                      convex_hull, fill, toggles, vmark, smark, vattr, classified)
     if unrefined is not None:
         added = np.arange(unrefined.nv, internal.nv)
@@ -488,116 +434,3 @@ def triangulate(vertices, segments=None, holes=None, regions=None, *, convex_hul
                       f"{tuple(b)}; the mesh is only constrained Delaunay across them "
                       "(mesh.unsplit_subsegments)", DomainWarning, stacklevel=2)
     return mesh
-
-
-REFINE_EXTENT = (2.0 ** -300, 2.0 ** 300)
-
-
-def _check_refinable_extent(pts):
-    """Refinement computes centres and ratios in floating point from cubes of edge lengths:
-    refuse extents where those underflow or overflow (the triangulation itself is exact at
-    any magnitude)."""
-    extent = float(np.max(np.ptp(pts, axis=0)))
-    lo, hi = REFINE_EXTENT
-    if not (lo <= extent <= hi):
-        raise ValueError(f"refinement: the vertices span {extent:.3g}, outside the "
-                         f"[2**-300, 2**300] (about {lo:.1e} to {hi:.1e}) in which refinement's "
-                         "floating-point centres are meaningful; scale the input by a power "
-                         "of two (exact) and the mesh back")
-
-
-def _with_hull_segments(I, seg, smark):
-    """The segments plus the convex hull's edges not among them (marker 1)."""
-    hull = reg.hull_loop(I.tv, I.tn, I.ntri, I.labels, I.nv).astype(np.int64)
-    edges = np.stack([hull, np.roll(hull, -1)], axis=1)
-    n = max(int(I.nv), 1)
-    have = np.minimum(seg[:, 0], seg[:, 1]) * n + np.maximum(seg[:, 0], seg[:, 1])
-    key = edges.min(axis=1) * n + edges.max(axis=1)
-    new = edges[~np.isin(key, have)]
-    return (np.concatenate([seg, new]).astype(np.int64),
-            np.concatenate([smark, np.ones(new.shape[0], dtype=np.int32)]))
-
-
-def _assemble(I, pts, seg, keep_rows, repeated, hole_pts, region_rows, convex_hull, fill,
-              toggles, vmark, smark, vattr, classified=None):
-    n = I.n
-    if classified is None:
-        classified = _classify(I, hole_pts, region_rows, convex_hull, fill, toggles)
-    state, attr_c, area_c, effective, escaped = classified
-    newid = np.empty(I.ntri, dtype=np.int32)
-    m, ghosts = reg.number_kept(I.tv, I.ntri, state, newid)
-    if m == 0:
-        if escaped:
-            why = (f"the boundary of hole {escaped[0]} is open, so its flood reached the "
-                   "convex hull and removed everything")
-        elif fill == "evenodd":
-            why = "no region is inside an odd number of rings"
-        elif not convex_hull:
-            why = ("the segments enclose no region (pass convex_hull=True to keep the convex "
-                   "hull)")
-        else:
-            why = "the holes removed every triangle"
-        raise ValueError("no triangle is left: " + why)
-    triangles = np.empty((m, 3), dtype=np.int32)
-    neighbors = np.empty((m, 3), dtype=np.int32)
-    edge_segment = np.empty((m, 3), dtype=np.int32)
-    attr = np.empty(m)
-    area = np.empty(m)
-    room = int(I.pieces.sum())
-    segments = np.empty((room, 2), dtype=np.int32)
-    local = np.empty(room, dtype=np.int32)
-    k = reg.fill_kept_parts(I.tv, I.tn, I.tc, I.ntri, state, newid, I.labels, attr_c, area_c,
-                            keep_rows.size, triangles, neighbors, edge_segment, attr, area,
-                            segments, local)
-    segments = segments if k == room else segments[:k].copy()
-    sub_origin = local if k == room else local[:k].copy()
-    N = I.nv
-    points = np.concatenate([pts, I.pts[n:N]])
-    if np.any(I.dup_rows >= 0):
-        dup_rows = np.concatenate([I.dup_rows, np.full(N - n, -1, dtype=np.int64)])
-        vertex_map, smallest = _merge_duplicates(N, dup_rows)
-        triangles = smallest[triangles]
-        segments = smallest[segments]
-    else:
-        vertex_map = np.arange(N, dtype=np.int32)
-        smallest = vertex_map
-    hull = reg.hull_loop(I.tv, I.tn, I.ntri, I.labels, N)
-    if smallest is not vertex_map:
-        hull = smallest[hull]
-    hull = np.roll(hull, -int(np.argmin(hull)))
-    # crossing vertices: markers and attributes from their first segment
-    bends = I.bends.astype(np.int64)
-    bends[:, 0] = smallest[I.labels[bends[:, 0]]]
-    steiner = np.arange(n, N, dtype=np.int32)
-    intersections = np.full((N - n, 2), -1, dtype=np.int32)
-    reg.crossing_segments(bends, n, intersections)
-    # (vertices refinement put inside the domain belong to no segment: marker 0)
-    on_seg = intersections[:, 0]
-    vertex_markers = np.concatenate([vmark, np.where(on_seg >= 0, smark[on_seg], 0)]) \
-        if N > n else vmark
-    vertex_attributes = vattr
-    if N > n and vattr.shape[1]:
-        # on a segment: linear along its input ends; refinement's vertices are filled in
-        # by triangulate (interpolated in the unrefined triangulation)
-        ends = seg[np.maximum(on_seg, 0)] if seg.shape[0] else \
-            np.zeros((N - n, 2), dtype=np.int64)
-        pa, pb = points[ends[:, 0]], points[ends[:, 1]]
-        d = np.linalg.norm(pb - pa, axis=1)
-        w = np.linalg.norm(points[n:] - pa, axis=1) / np.where(d > 0, d, 1)
-        extra = vattr[ends[:, 0]] * (1 - w[:, None]) + vattr[ends[:, 1]] * w[:, None]
-        extra[on_seg < 0] = np.nan
-        vertex_attributes = np.concatenate([vattr, extra])
-    pieces = I.pieces
-    stats = dict(I.stats)
-    stats["triangles_removed"] = int(I.ntri - m - ghosts)
-    return Mesh(points, triangles, neighbors, hull, vertex_map, stats,
-                segments=segments, segment_markers=smark[sub_origin],
-                segment_origin=sub_origin, edge_segment=edge_segment,
-                vertex_markers=vertex_markers.astype(np.int32),
-                vertex_attributes=vertex_attributes,
-                triangle_attributes=attr, triangle_max_area=area,
-                steiner=steiner, intersections=intersections,
-                duplicate_segments=repeated.astype(np.int32), holes=hole_pts[effective],
-                regions=region_rows, convex_hull=bool(convex_hull), fill=fill,
-                input_segments=seg.astype(np.int32), bends=bends.astype(np.int32),
-                _pieces=pieces)

@@ -1,0 +1,101 @@
+"""Refinement's single cavity pass (Bowyer-Watson fans, refine/cavity.py), its bucketed
+bad-triangle queue (refine/queue.py) and the fixed cost of a small call."""
+import math
+
+import numpy as np
+import pytest
+
+import pydelaunay as pd
+from pydelaunay.refine import queue as Q
+from pydelaunay.refine import ruppert
+
+
+def _canon(tri):
+    """Triangles as a set of sorted vertex triples."""
+    return {tuple(sorted(t)) for t in np.asarray(tri).tolist()}
+
+
+def _wedge(deg=1.0):
+    a = math.radians(deg)
+    v = np.array([[0, 0], [1, 0], [math.cos(a), math.sin(a)], [-0.5, 0.5]])
+    return v, np.array([[0, 1], [0, 2], [1, 2], [2, 3], [3, 0]])
+
+
+def _polygon(seed, n=9):
+    """A star-shaped polygon with an inner segment, in general position."""
+    rng = np.random.default_rng(seed)
+    ang = np.sort(rng.uniform(0, 2 * np.pi, n))
+    rad = rng.uniform(0.6, 1.0, n)
+    v = np.stack([rad * np.cos(ang), rad * np.sin(ang)], axis=1)
+    v = np.vstack([v, [[-0.21, -0.13], [0.27, 0.19]]])
+    seg = [[i, (i + 1) % n] for i in range(n)] + [[n, n + 1]]
+    return v, np.array(seg)
+
+
+@pytest.mark.parametrize("insertion", ["offcenter", "circumcenter"])
+@pytest.mark.parametrize("seed", [0, 1, 2])
+def test_fans_give_the_constrained_delaunay_triangulation(seed, insertion):
+    # oracle: the CDT of the refined mesh's own vertices and subsegments, built from scratch
+    # by the unrefined path (incremental Delaunay, segment recovery), is the same mesh
+    v, seg = _polygon(seed)
+    m = pd.triangulate(v, seg, min_angle=28, max_area=0.01, insertion=insertion).check()
+    assert m.stats["refine_circumcenters"] > 50
+    # every insertion was a fan: no cavity needed the flips (counted when one does)
+    assert m.stats["refine_flip_insertions"] == 0
+    again = pd.triangulate(m.points, m.segments)
+    assert again.triangles.shape == m.triangles.shape
+    assert _canon(again.triangles) == _canon(m.triangles)
+
+
+def test_queue_pops_worst_bucket_first_and_oldest_first_within():
+    qent, qhead = Q.new_queue(16)
+    keys = [1.5, 40.0, 1.5, math.inf, 0.7, 40.0]
+    nh = 0
+    for i, key in enumerate(keys):
+        nh = Q.queue_push(qent, qhead, nh, Q.bucket_of(key), i, i, i + 1, i + 2)
+    order = []
+    while nh:
+        nh, bucket, slot, a, b, c = Q.queue_pop(qent, qhead, nh)
+        assert (a, b, c) == (slot, slot + 1, slot + 2)
+        order.append(slot)
+    assert order == [3, 1, 5, 0, 2, 4]
+    # buckets are monotone in the ratio and 0.5 % apart
+    assert Q.bucket_of(1.0) < Q.bucket_of(1.006) <= Q.bucket_of(1.01) < Q.bucket_of(2.0)
+    assert Q.bucket_of(1e-300) == 0 and Q.bucket_of(math.inf) == Q.NBUCKETS - 1
+
+
+def test_queue_reuses_popped_entries_and_compacts_stale_ones():
+    qent, qhead = Q.new_queue(4)
+    tv = np.array([0, 1, 2, -1, 3, 4, 5, -1, 6, 7, 8, -1], dtype=np.int32)
+    nh = 0
+    for rounds in range(10):        # more pushes than entries: popped ones are reused
+        nh = Q.queue_push(qent, qhead, nh, 7, 1, 3, 4, 5)
+        nh, *_ = Q.queue_pop(qent, qhead, nh)
+    assert nh == 0 and qhead[Q.BUMP] == 1
+    for t in range(3):
+        nh = Q.queue_push(qent, qhead, nh, 5, t, *tv[4 * t:4 * t + 3])
+    tv[4] = 9                       # slot 1 rewritten since: its entry is stale
+    nh = Q.queue_compact(tv, qent, qhead, nh)
+    assert nh == 2
+    got = []
+    while nh:
+        nh, _b, slot, *_ = Q.queue_pop(qent, qhead, nh)
+        got.append(slot)
+    assert got == [0, 2]
+
+
+def test_a_small_refinement_is_one_kernel_call(monkeypatch):
+    calls = []
+    for name in ("refine_ordinary", "refine_any"):
+        kernel = getattr(ruppert, name)
+
+        def counted(*args, _k=kernel):
+            calls.append(1)
+            return _k(*args)
+        monkeypatch.setattr(ruppert, name, counted)
+    v, seg = _wedge()
+    with pytest.warns(pd.DomainWarning):        # the wedge keeps one triangle (reported)
+        m = pd.triangulate(v, seg, min_angle=30)
+    m.check()
+    assert m.stats["refine_queue_pops"] > 0 and m.stats["conforming_splits"] > 0
+    assert len(calls) == 1

@@ -31,9 +31,8 @@ import numpy as np
 from numba import njit
 
 from ..mesh.topology import GHOST, flip, init_triangle, nxt, split_triangle
-from .incremental import (ALL_COLLINEAR, OK, SINGLE_POINT, _incircle_any, _incircle_ordinary,
-                          _orient_any, _orient_ordinary, incircle_call, orient_call,
-                          points_are_ordinary)
+from .incremental import (ALL_COLLINEAR, OK, SINGLE_POINT, _orient_any, _orient_ordinary,
+                          incircle_call, orient_call, points_are_ordinary)
 from .tracelog import (K_HULL_FLIP, K_HULL_STEP, NONE, REMOVED, added, event, edge_begin,
                        flip_end, relabel, slot)
 from .tracelog import start as log_start
@@ -214,30 +213,13 @@ def _lexicographic(pts, tv, tn, stack, stats, orient, log=None):
     return OK, ntri
 
 
-# one entry point per pair of predicate helpers, as in incremental.py
-@njit(cache=True, _nrt=False)
-def triangulate_ordinary(pts, tv, tn, stack, queued, stats):
-    """Fill ``tv``/``tn`` (room for 2n triangles) with the ghost-closed Delaunay triangulation
-    of the sorted distinct ``pts`` by the sweep and flips; ``stack`` and ``queued`` have one
-    entry per corner. Returns ``(status, ntri)``. Precondition: ``points_are_ordinary``."""
-    status, ntri = _lexicographic(pts, tv, tn, stack, stats, _orient_ordinary)
-    if status == OK:
-        lawson(pts, tv, tn, ntri, stack, queued, stats, _incircle_ordinary, 0, pts.shape[0])
-    return status, ntri
-
-
-@njit(cache=True, _nrt=False)
-def triangulate_any(pts, tv, tn, stack, queued, stats):
-    """``triangulate_ordinary`` for any finite input (guarded filters, big integers)."""
-    status, ntri = _lexicographic(pts, tv, tn, stack, stats, _orient_any)
-    if status == OK:
-        lawson(pts, tv, tn, ntri, stack, queued, stats, _incircle_any, 0, pts.shape[0])
-    return status, ntri
-
-
+# one entry point per pair of predicate helpers, as in incremental.py; the flips' loop is
+# flip_lawson's
 @njit(cache=True)
 def triangulate_traced(pts, tv, tn, stack, queued, stats, log):
-    """``triangulate_any`` filling the event ``log`` (see ``incremental.triangulate_traced``)."""
+    """Both steps for any finite input, filling the event ``log`` (see
+    ``incremental.triangulate_traced``); ``stack`` and ``queued`` have one entry per corner.
+    Returns ``(status, ntri)``."""
     status, ntri = _lexicographic(pts, tv, tn, stack, stats, orient_call, log)
     if status == OK:
         lawson(pts, tv, tn, ntri, stack, queued, stats, incircle_call, 0, pts.shape[0], log)
@@ -305,16 +287,13 @@ def triangulate(pts, log=None, workers=None):
         # the trace runs the single loop (the same triangles)
         status, ntri = triangulate_traced(spts, tv, tn, stack, queued, counters, log)
         relabel(log, labels)
-    elif m < flip_lawson.SIDES_MIN:
-        build = triangulate_ordinary if ordinary else triangulate_any
-        status, ntri = build(spts, tv, tn, stack, queued, counters)
     else:
         sweep = lexicographic_ordinary if ordinary else lexicographic_any
         status, ntri = sweep(spts, tv, tn, stack, counters)
         del stack
         if status == OK:
-            flip_lawson.lawson_sides(spts, tv, tn, ntri, queued, counters, ordinary, run_tasks,
-                                     workers)
+            flip_lawson.lawson(spts, tv, tn, ntri, queued, counters, ordinary, run_tasks,
+                               workers)
     if status < 0:
         raise RuntimeError("internal error: the sweep found no hull edge seen from a point")
     stats = {name: int(v) for name, v in zip(STAT_NAMES, counters)}

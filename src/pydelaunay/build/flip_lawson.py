@@ -112,6 +112,17 @@ def _loop(pts, tv, tn, stack, sp, queued, stats, incircle, lo, hi, log=None):
 def side(pts, tv, tn, ntri, stack, queued, stats, incircle, lo, hi, log=None):
     """Lawson's flips of the edges between two triangles inside ``lo .. hi - 1``, from all
     of them (``lo, hi = 0, m``: the whole triangulation, ``flip.py``'s step 2)."""
+    sp = push_inside(tv, tn, ntri, stack, queued, lo, hi)
+    _loop(pts, tv, tn, stack, sp, queued, stats, incircle, lo, hi, log)
+
+
+# the pushes and the loop are separate cached kernels: the loop, the one costly compile,
+# is compiled once per predicate pair for the single loop, the sides, the seam and the
+# sweep-hull's join (numba calls between cached kernels natively)
+@njit(cache=True, nogil=True, _nrt=False)
+def push_inside(tv, tn, ntri, stack, queued, lo, hi):
+    """Stack every edge between two triangles inside ``lo .. hi - 1`` once; returns the
+    stack's size."""
     sp = 0
     for t in range(ntri):
         if _inside(tv, t, lo, hi):
@@ -119,56 +130,53 @@ def side(pts, tv, tn, ntri, stack, queued, stats, incircle, lo, hi, log=None):
                 c = 4 * t + k
                 if c < tn[c]:
                     sp = _push(tn, tv, c, stack, sp, queued, lo, hi)
-    _loop(pts, tv, tn, stack, sp, queued, stats, incircle, lo, hi, log)
+    return sp
 
 
-@njit(cache=True, inline="always")
-def _seam(pts, tv, tn, ntri, stack, queued, stats, incircle, s, m):
+@njit(cache=True, nogil=True, _nrt=False)
+def push_seam(tv, tn, ntri, stack, queued, s, m):
+    """Stack the interior edges of the seam triangles (vertices on both sides of ``s``)."""
     sp = 0
     for t in range(ntri):
         if _inside(tv, t, 0, m) and not _inside(tv, t, 0, s) and not _inside(tv, t, s, m):
             for k in range(3):
                 sp = _push(tn, tv, 4 * t + k, stack, sp, queued, 0, m)
-    _loop(pts, tv, tn, stack, sp, queued, stats, incircle, 0, m)
+    return sp
 
 
 @njit(cache=True, nogil=True, _nrt=False)
-def side_ordinary(pts, tv, tn, ntri, stack, queued, stats, lo, hi):
-    """The flips of one side (vertices ``lo .. hi - 1``), GIL released. Precondition:
-    ``points_are_ordinary``."""
-    side(pts, tv, tn, ntri, stack, queued, stats, _incircle_ordinary, lo, hi)
+def loop_ordinary(pts, tv, tn, stack, sp, queued, stats, lo, hi):
+    """``_loop`` with the "ordinary" incircle (precondition: ``points_are_ordinary``), GIL
+    released."""
+    _loop(pts, tv, tn, stack, sp, queued, stats, _incircle_ordinary, lo, hi)
 
 
 @njit(cache=True, nogil=True, _nrt=False)
-def side_any(pts, tv, tn, ntri, stack, queued, stats, lo, hi):
-    """``side_ordinary`` for any finite input."""
-    side(pts, tv, tn, ntri, stack, queued, stats, _incircle_any, lo, hi)
+def loop_any(pts, tv, tn, stack, sp, queued, stats, lo, hi):
+    """``loop_ordinary`` for any finite input."""
+    _loop(pts, tv, tn, stack, sp, queued, stats, _incircle_any, lo, hi)
 
 
-@njit(cache=True, _nrt=False)
-def seam_ordinary(pts, tv, tn, ntri, stack, queued, stats, s, m):
-    """The flips from the edges of the seam triangles. Precondition:
-    ``points_are_ordinary``."""
-    _seam(pts, tv, tn, ntri, stack, queued, stats, _incircle_ordinary, s, m)
-
-
-@njit(cache=True, _nrt=False)
-def seam_any(pts, tv, tn, ntri, stack, queued, stats, s, m):
-    """``seam_ordinary`` for any finite input."""
-    _seam(pts, tv, tn, ntri, stack, queued, stats, _incircle_any, s, m)
-
-
-def lawson_sides(pts, tv, tn, ntri, queued, counters, ordinary, run_tasks, workers):
-    """Lawson's flips of the ghost-closed triangulation of the sorted distinct ``pts``:
-    the sides on ``workers`` threads (``run_tasks(tasks, workers)``), then the seam; the
-    counters are added into ``counters``. Every corner's ``queued`` flag must be 0."""
+def lawson(pts, tv, tn, ntri, queued, counters, ordinary, run_tasks, workers):
+    """Lawson's flips of the ghost-closed triangulation of the sorted distinct ``pts``: below
+    ``SIDES_MIN`` points one loop over all edges, else the sides on ``workers`` threads
+    (``run_tasks(tasks, workers)``), then the seam. The counters are added into
+    ``counters``; every corner's ``queued`` flag must be 0."""
     m = pts.shape[0]
+    loop = loop_ordinary if ordinary else loop_any
+    stack = np.empty(tv.shape[0], dtype=np.int32)
+    if m < SIDES_MIN:
+        sp = push_inside(tv, tn, ntri, stack, queued, 0, m)
+        loop(pts, tv, tn, stack, sp, queued, counters, 0, m)
+        return
     s = m // 2
-    side = side_ordinary if ordinary else side_any
-    seam = seam_ordinary if ordinary else seam_any
-    stacks = [np.empty(tv.shape[0], dtype=np.int32) for _ in range(2)]
+    stacks = [stack, np.empty(tv.shape[0], dtype=np.int32)]
     parts = [np.zeros_like(counters) for _ in range(2)]
-    run_tasks([lambda: side(pts, tv, tn, ntri, stacks[0], queued, parts[0], 0, s),
-               lambda: side(pts, tv, tn, ntri, stacks[1], queued, parts[1], s, m)], workers)
-    seam(pts, tv, tn, ntri, stacks[0], queued, counters, s, m)
+
+    def run_side(h, lo, hi):
+        sp = push_inside(tv, tn, ntri, stacks[h], queued, lo, hi)
+        loop(pts, tv, tn, stacks[h], sp, queued, parts[h], lo, hi)
+    run_tasks([lambda: run_side(0, 0, s), lambda: run_side(1, s, m)], workers)
+    sp = push_seam(tv, tn, ntri, stack, queued, s, m)
+    loop(pts, tv, tn, stack, sp, queued, counters, 0, m)
     counters += parts[0] + parts[1]

@@ -71,9 +71,12 @@ def triangulate_halves(pts, ordinary, workers):
     ntri = ntri_a + ntri_b
     fstats = np.zeros(len(_flip.STAT_NAMES), dtype=np.int64)
     join = join_ordinary if ordinary else join_any
-    ntri, n_or, n_or_x, gaps = join(spts, tv, tn, ntri, na, hull_next, hull_prev, hull_ghost,
-                                    np.empty(tv.shape[0], dtype=np.int32),
-                                    np.zeros(tv.shape[0], dtype=np.uint8), fstats)
+    stack = np.empty(tv.shape[0], dtype=np.int32)
+    queued = np.zeros(tv.shape[0], dtype=np.uint8)
+    ntri, n_or, n_or_x, gaps, sp = join(spts, tv, tn, ntri, na, hull_next, hull_prev,
+                                        hull_ghost, stack, queued)
+    loop = _flip.loop_ordinary if ordinary else _flip.loop_any
+    loop(spts, tv, tn, stack, sp, queued, fstats, 0, n)
     counters = parts[0] + parts[1]
     counters[S_ORIENT] += n_or
     counters[S_ORIENT_EXACT] += n_or_x

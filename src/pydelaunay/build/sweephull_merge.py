@@ -21,8 +21,8 @@ bubble", here among hull vertices only):
 3. each gap triangle is the ghost outside its chain edge with the ghost vertex replaced by
    the opposite apex (its link across the chain edge is already right), as in the sweep's
    join; two new ghosts close the tangents;
-4. Lawson's flips (``flip_lawson``'s loop) from the gap triangles' edges: both halves are
-   Delaunay, so only edges near the gap can be illegal.
+4. Lawson's flips (``flip_lawson``'s loop, run by the caller) from the gap triangles'
+   edges: both halves are Delaunay, so only edges near the gap can be illegal.
 
 Exactness: orient2d and the perturbed incircle decide everything (step 2's incircle only
 picks a valid triangle; the flips make the result the unique Delaunay triangulation).
@@ -31,7 +31,6 @@ Collinear hull points stay vertices: a candidate on the base's line is not valid
 from numba import njit
 
 from ..mesh.topology import GHOST, link
-from .flip_lawson import _loop
 from .incremental import _incircle_any, _incircle_ordinary, _orient_any, _orient_ordinary
 
 
@@ -97,9 +96,9 @@ def shift_half(hull_next, hull_prev, hull_ghost, dup_of, lo, vshift, gshift):
 
 @njit(cache=True, inline="always")
 def _join_halves(pts, tv, tn, ntri, na, hull_next, hull_prev, hull_ghost, stack, queued,
-                 fstats, orient, incircle):
-    """Steps 1-4 above. Returns ``(ntri, orient calls, their exact ones, gap triangles)``;
-    the flips' counters go to ``fstats`` (``flip.py``'s layout)."""
+                 orient, incircle):
+    """Steps 1-3 above, and the stack of step 4 (``flip_lawson.loop_*`` runs it). Returns
+    ``(ntri, orient calls, their exact ones, gap triangles, stack size)``."""
     n = pts.shape[0]
     n_or = 0
     n_or_x = 0
@@ -188,7 +187,7 @@ def _join_halves(pts, tv, tn, ntri, na, hull_next, hull_prev, hull_ghost, stack,
     ca_up = _corner_of(tv, ga_up, hull_next[L])        # its edge L - GHOST
     _new_ghost(tv, tn, gu, L, R, cb_up, ca_up)
     link(tn, 4 * gu + 2, prev)        # L - R
-    # 4. Lawson's flips from the gap triangles' edges (each named once on the stack)
+    # 4. (the caller) Lawson's flips from the gap triangles' edges, each named once
     top = 0
     for i in range(sp):
         c = stack[i]
@@ -196,21 +195,19 @@ def _join_halves(pts, tv, tn, ntri, na, hull_next, hull_prev, hull_ghost, stack,
             queued[c] = 1
             stack[top] = c
             top += 1
-    _loop(pts, tv, tn, stack, top, queued, fstats, incircle, 0, n)
-    return ntri, n_or, n_or_x, gaps
+    return ntri, n_or, n_or_x, gaps, top
 
 
 @njit(cache=True, _nrt=False)
-def join_ordinary(pts, tv, tn, ntri, na, hull_next, hull_prev, hull_ghost, stack, queued,
-                  fstats):
+def join_ordinary(pts, tv, tn, ntri, na, hull_next, hull_prev, hull_ghost, stack, queued):
     """``_join_halves`` with the "ordinary" predicates (precondition:
     ``points_are_ordinary``); ``stack`` and ``queued`` (all 0) have one entry per corner."""
     return _join_halves(pts, tv, tn, ntri, na, hull_next, hull_prev, hull_ghost, stack,
-                        queued, fstats, _orient_ordinary, _incircle_ordinary)
+                        queued, _orient_ordinary, _incircle_ordinary)
 
 
 @njit(cache=True, _nrt=False)
-def join_any(pts, tv, tn, ntri, na, hull_next, hull_prev, hull_ghost, stack, queued, fstats):
+def join_any(pts, tv, tn, ntri, na, hull_next, hull_prev, hull_ghost, stack, queued):
     """``join_ordinary`` for any finite input."""
     return _join_halves(pts, tv, tn, ntri, na, hull_next, hull_prev, hull_ghost, stack,
-                        queued, fstats, _orient_any, _incircle_any)
+                        queued, _orient_any, _incircle_any)

@@ -137,9 +137,10 @@ def triangulate(pts, seed=SEED, order="brio", log=None):
         (expected 9n + 1 triangles created, O(log n) expected nodes visited per point).
         ``"brio"`` (default): a biased randomized insertion order (Amenta, Choi, Rote 2003:
         random rounds of doubling size, Hilbert order inside each), which keeps the
-        expected O(n log n) bounds while consecutive descents share their DAG paths in cache: at a
-        million uniform points the build is 3-5x faster than in random order, whose
-        nodes are cold in memory.
+        expected O(n log n) bounds while consecutive descents share their DAG paths in
+        cache: at a million uniform points the build was measured 3-5x faster than in
+        random order, whose nodes are cold in memory (before the batched descent of
+        ``dag_kernel``, which hides part of those misses in both orders).
     log : optional
         An event log to fill (``tracelog``), in input rows; the symbolic vertices keep
         their negative indices.

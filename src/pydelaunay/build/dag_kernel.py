@@ -253,17 +253,18 @@ def _build(pts, tv, tn, state, links, at, work, stack, stats, dup_of, orient, in
         # the degree of the new vertex (at most the vertices so far plus the 3 symbolic)
         if nn + 2 * (p + 3) + 8 > cap:
             break
+        hi = p + 1
         if p == end:
             # start the descents of the next window of rows, all from the root
             base = p
             end = min(n, p + window)
+            hi = end
             for i in range(end - base):
                 at[i] = 0
             stats[S_VISITED] += end - base      # the root of each
-            _descend(pts, links, at, base, p, end, work, stats, orient, log)
-        else:
-            # insertions since this batch started may have replaced p's leaf: go on down
-            _descend(pts, links, at, base, p, p + 1, work, stats, orient, log)
+        # (otherwise insertions since this batch started may have replaced p's leaf: go
+        # on down from it; one call site, since every inlined copy costs compile time)
+        _descend(pts, links, at, base, p, hi, work, stats, orient, log)
         ntri, nn = _insert(pts, tv, tn, ntri, links, nn, at[p - base], p, stack, stats,
                            dup_of, orient, incircle, log)
         p += 1

@@ -148,3 +148,26 @@ def test_extraction_on_two_threads(monkeypatch):
         t, nb, h = ex.extract_public(tv, tn, ntri, labels, workers)
         assert np.array_equal(t, triangles) and np.array_equal(nb, neighbors)
         assert np.array_equal(h, hull_ref)
+
+
+def test_delaunay_passes_workers(forced, monkeypatch):
+    # pydelaunay.delaunay hands its ``workers`` to the sweep-hull and to flip, whose arrays
+    # do not depend on it
+    import pydelaunay
+    from pydelaunay.build import flip as fl, flip_lawson
+    monkeypatch.setattr(flip_lawson, "SIDES_MIN", 0)
+    seen = []
+    for module in (sh, fl):
+        real = module.usable_workers
+        monkeypatch.setattr(module, "usable_workers",
+                            lambda w, real=real: seen.append(w) or real(w))
+    pts = np.random.default_rng(7).random((40, 2))
+    runs = {(alg, w): pydelaunay.delaunay(pts, algorithm=alg, workers=w)
+            for alg in ("sweephull", "flip") for w in (1, 2)}
+    assert seen == [1, 2, 1, 2]
+    for alg in ("sweephull", "flip"):
+        assert np.array_equal(runs[alg, 1].triangles, runs[alg, 2].triangles)
+        runs[alg, 2].check()
+    same = [sorted(map(tuple, np.sort(runs[alg, 2].triangles, axis=1)))
+            for alg in ("sweephull", "flip")]
+    assert same[0] == same[1]

@@ -311,10 +311,13 @@ def delaunay(points, algorithm=None, workers=None):
         ``build.parallel.PARALLEL_MIN`` (50,000) points, else ``"incremental"``;
         ``tri.algorithm`` names the one that ran.
     workers : int, optional
-        Threads to use: ``None`` (default) all cores, ``1`` this thread only. Only
-        ``"divide-conquer"`` (and the default when it picks it) uses more than one: the two
-        sides of its first cut are sorted and triangulated on two threads, then merged;
-        below 50,000 points it stays on one thread. The other algorithms ignore it.
+        Threads to use: ``None`` (default) all cores, ``1`` this thread only. Three
+        algorithms use two, from 50,000 points: ``"divide-conquer"`` (and the default when it
+        picks it) sorts and triangulates the two sides of its first cut on two threads, then
+        merges them; ``"sweephull"`` sweeps the two halves by x on two threads and joins
+        them (the gap between their hulls filled, then Lawson's flips from it); ``"flip"``
+        runs Lawson's flips on the two halves of the lexicographic triangulation on two
+        threads, then from the triangles across the seam. The other algorithms ignore it.
 
     Returns
     -------
@@ -322,7 +325,8 @@ def delaunay(points, algorithm=None, workers=None):
         Deterministic: the same points give the same triangles. Ties among cocircular points
         are broken by a symbolic perturbation depending on coordinates only. With
         ``"divide-conquer"`` the arrays do not depend on ``workers`` either (every value
-        gives the same arrays, in the same order); the default algorithm gives the same
+        gives the same arrays, in the same order), and likewise with ``"sweephull"`` and
+        ``"flip"``; the default algorithm gives the same
         triangles for every ``workers``, numbered in another order when it switches.
 
     Raises
@@ -348,6 +352,8 @@ def delaunay(points, algorithm=None, workers=None):
         run = _algorithm(algorithm)
     if algorithm == "divide-conquer":
         result = parallel.triangulate(pts, workers)
+    elif algorithm in ("sweephull", "flip"):
+        result = run(pts, workers=workers)
     else:
         result = run(pts)
     tri = _finish(pts, *result)

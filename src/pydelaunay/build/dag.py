@@ -54,7 +54,7 @@ descent (both in ``dag_kernel``); the symbolic rules are in ``dag_symbolic``.
 import numpy as np
 from numba import njit
 
-from ..mesh.topology import GHOST, init_triangle, nxt, prv
+from ..mesh.topology import GHOST, hull_loop, init_triangle, nxt, prv
 from .order import gather_rows, insertion_order
 from .incremental import ALL_COLLINEAR, OK, SINGLE_POINT, points_are_ordinary
 from .tracelog import relabel
@@ -114,12 +114,7 @@ def _extract(tv, tn, ntri, labels, triangles, neighbors, newid):
                 first = tv[4 * t + nxt(k)]
                 hull_next[first] = tv[4 * t + prv(k)]
                 nh += 1
-    hull = np.empty(nh, dtype=np.int32)
-    v = first
-    for h in range(nh):
-        hull[h] = labels[v]
-        v = hull_next[v]
-    return hull
+    return hull_loop(hull_next, first, labels, nh)
 
 
 def triangulate(pts, seed=SEED, order="brio", log=None):

@@ -17,7 +17,8 @@ unique Delaunay triangulation of the perturbed points whatever the insertion ord
 import numpy as np
 from numba import njit
 
-from ..mesh.topology import GHOST, flip, init_triangle, nxt, prv, split_edge, split_triangle
+from ..mesh.topology import (GHOST, flip, hull_loop, init_triangle, nxt, prv, split_edge,
+                             split_triangle)
 from ..predicates import (incircle_filtered, incircle_filtered_unguarded, incircle_perturbed,
                           incircle_perturbed_in_range, orient2d_exact, orient2d_exact_in_range,
                           orient2d_filtered, orient2d_filtered_unguarded,
@@ -490,9 +491,4 @@ def extract(tv, tn, ntri, labels, triangles, neighbors, newid):
         for k in range(3):
             triangles[i, k] = labels[tv[4 * t + k]]
             neighbors[i, k] = newid[tn[4 * t + k] >> 2]
-    hull = np.empty(nh, dtype=np.int32)
-    v = first
-    for h in range(nh):
-        hull[h] = labels[v]
-        v = hull_next[v]
-    return hull
+    return hull_loop(hull_next, first, labels, nh)

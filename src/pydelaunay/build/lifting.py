@@ -34,7 +34,7 @@ from numba import njit
 
 from ..mesh.topology import GHOST, init_triangle, link
 from .flip import ghost_edge, public_arrays, sorted_distinct
-from .incremental import (ALL_COLLINEAR, OK, SINGLE_POINT, _first_triangle, _incircle_any,
+from .incremental import (OK, _first_triangle, _incircle_any,
                           _incircle_ordinary, _orient_any, _orient_ordinary, incircle_call,
                           orient_call, points_are_ordinary)
 from .tracelog import ADDED, K_FACET, NONE, REMOVED, event, relabel, slot, slots

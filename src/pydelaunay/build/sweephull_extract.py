@@ -20,7 +20,7 @@ from concurrent.futures import ThreadPoolExecutor
 import numpy as np
 from numba import njit
 
-from ..mesh.topology import GHOST
+from ..mesh.topology import GHOST, hull_loop
 
 # below this many triangle slots one thread is faster (thread start-up costs about as much
 # as it saves); tests set it to 0 to run the two-thread path on small inputs
@@ -100,16 +100,6 @@ def _write(tv, tn, lo, hi, mid, offset, labels, newid, triangles, neighbors, hul
     return first
 
 
-@njit(cache=True)
-def _hull_loop(hull_next, first, labels, nh):
-    hull = np.empty(nh, dtype=np.int32)
-    v = first
-    for h in range(nh):
-        hull[h] = labels[v]
-        v = hull_next[v]
-    return hull
-
-
 def extract_public(tv, tn, ntri, labels, workers=1):
     """``(triangles, neighbors, hull)`` from the first ``ntri`` slots of the ghost-closed
     ``tv`` / ``tn``, vertices relabelled by ``labels`` (int32, one per vertex): the arrays
@@ -129,5 +119,5 @@ def extract_public(tv, tn, ntri, labels, workers=1):
         lambda: _write(tv, tn, mid, ntri, mid, m0, labels, newid, triangles, neighbors,
                        hull_next)], threads)
     first = f0 if f1 < 0 or (f0 >= 0 and labels[f0] < labels[f1]) else f1
-    hull = _hull_loop(hull_next, first, labels, ntri - m)
+    hull = hull_loop(hull_next, first, labels, ntri - m)
     return triangles, neighbors, hull

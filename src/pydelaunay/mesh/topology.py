@@ -17,6 +17,7 @@ Nothing here compares coordinates: the callers decide with exact predicates, the
 only rewrite the arrays. Each states the preconditions it does not check and where its
 handles end up.
 """
+import numpy as np
 from numba import njit
 
 GHOST = -1
@@ -162,3 +163,15 @@ def init_triangle(tv, tn, a, b, c):
     link(tn, 4 + 1, 8 + 0)     # ghost 1 (ghost, c) -- ghost 2 (c, ghost)
     link(tn, 8 + 1, 12 + 0)    # ghost 2 (ghost, a) -- ghost 3 (a, ghost)
     return 4
+
+
+@njit(cache=True, inline="always")
+def hull_loop(hull_next, first, labels, nh):
+    """The ``nh`` hull vertices as ``labels``, counter-clockwise from ``first`` along
+    ``hull_next`` (each hull vertex's successor), for the extraction of the public arrays."""
+    hull = np.empty(nh, dtype=np.int32)
+    v = first
+    for h in range(nh):
+        hull[h] = labels[v]
+        v = hull_next[v]
+    return hull

@@ -100,7 +100,8 @@ def main():
                     help="also print the refinement's counters per case (queue pops, stale "
                          "entries, insertions, cavities that needed flips)")
     args = ap.parse_args()
-    run_ours(square(), 20, 0.1)                       # compile
+    for how in ("offcenter", "circumcenter", "grid"):
+        run_ours(square(), 20, 0.1, how)              # compile (each insertion's kernels)
     cases = [(f"square a{a:g}", square(), a) for a in args.areas]
     cases += [("wedge 1deg", wedge(1.0), None), ("wedge 1deg a1e-5", wedge(1.0), 1e-5),
               ("comb a1e-5", comb(), 1e-5), ("plate", plate(), 1e-3)]

@@ -210,9 +210,10 @@ def _link_part(q, lo, hi, neighbors):
 
 # ---------------------------------------------------------------------------------------
 # the driver
-def _run(pool, tasks):
-    """Results of the zero-argument ``tasks``: on the pool's threads and this one, or one
-    after the other without a pool."""
+def run_in_pool(pool, tasks):
+    """Results of the zero-argument ``tasks``: the first on this thread, the others on the
+    pool's threads (nogil kernels), or one after the other without a pool. The one task
+    runner of the package's two-thread paths."""
     if pool is None:
         return [task() for task in tasks]
     futures = [pool.submit(task) for task in tasks[1:]]
@@ -267,7 +268,7 @@ def split_edges(pts, pool, rows=None):
     bounds = (pts[:, 0].min(), pts[:, 0].max(), pts[:, 1].min(), pts[:, 1].max())
     keys = np.empty(n, dtype=np.uint32)
     half = n // 2
-    (lo0, hi0), (lo1, hi1), ordinary = _run(pool, [
+    (lo0, hi0), (lo1, hi1), ordinary = run_in_pool(pool, [
         lambda: _keys_part(pts, 0, half, *bounds, keys),
         lambda: _keys_part(pts, half, n, *bounds, keys),
         lambda: _ordinary(pts)])
@@ -300,7 +301,7 @@ def split_edges(pts, pool, rows=None):
                     np.empty((dc.MAX_DEPTH, 5), dtype=np.int64),
                     np.empty((dc.MAX_DEPTH, 2), dtype=np.int64), np.empty((2, dc.SAMPLE)))
 
-    (nv_left, ldo, ldi), (nv_right, rdi, rdo) = _run(pool, [lambda: run_side(0),
+    (nv_left, ldo, ldi), (nv_right, rdi, rdo) = run_in_pool(pool, [lambda: run_side(0),
                                                           lambda: run_side(1)])
     if nv_left < 2 or nv_right < 2:
         return None            # why: a side of duplicates of one point: cut by medians
@@ -342,10 +343,10 @@ def _extract(q, nedges, e0, labels, m, pool):
     neighbors = np.empty((m, 3), dtype=np.int32)
     _mark_outer(q, e0)
     cut = nedges // 2
-    got = _run(pool, [lambda: _number_part(q, 0, cut, labels, triangles, 0, 1),
+    got = run_in_pool(pool, [lambda: _number_part(q, 0, cut, labels, triangles, 0, 1),
                       lambda: _number_part(q, cut, nedges, labels, triangles, m - 1, -1)])
     if min(got) < 0 or sum(got) != m:
         raise RuntimeError(f"internal error: {got} faces, expected {m}")
-    _run(pool, [lambda: _link_part(q, 0, cut, neighbors),
+    run_in_pool(pool, [lambda: _link_part(q, 0, cut, neighbors),
                 lambda: _link_part(q, cut, nedges, neighbors)])
     return triangles, neighbors

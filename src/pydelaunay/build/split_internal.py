@@ -176,7 +176,7 @@ def build_split_internal(points, capacity, workers=2):
 
 
 def _convert(points, capacity, pool):
-    run = parallel._run
+    run = parallel.run_in_pool
     halves = parallel.split_edges(points, pool, rows=capacity)
     if halves is None:
         return None

@@ -21,6 +21,7 @@ import numpy as np
 from numba import njit
 
 from ..mesh.topology import GHOST, hull_loop
+from .parallel import run_in_pool
 
 # below this many triangle slots one thread is faster (thread start-up costs about as much
 # as it saves); tests set it to 0 to run the two-thread path on small inputs
@@ -41,11 +42,9 @@ def run_tasks(tasks, workers):
     """Results of the zero-argument ``tasks``, on ``workers`` threads (this one included)
     or one after the other."""
     if workers < 2 or len(tasks) < 2:
-        return [task() for task in tasks]
+        return run_in_pool(None, tasks)
     with ThreadPoolExecutor(len(tasks) - 1) as pool:
-        futures = [pool.submit(task) for task in tasks[1:]]
-        first = tasks[0]()
-        return [first] + [f.result() for f in futures]
+        return run_in_pool(pool, tasks)
 
 
 @njit(cache=True, inline="always")

@@ -14,11 +14,11 @@ Both steps are linear scans over the triangle slots, memory-bound, so from
 The halves are fixed by the slot count, never by the number of threads: one thread runs
 the same halves one after the other, so the output is the same for any thread count.
 """
-import threading
 
 import numpy as np
 from numba import njit
 
+from ..build.sweephull_extract import run_tasks
 from ..mesh.topology import GHOST, nxt, prv
 
 # slot counts from which the two halves run on two threads (read at each call); below,
@@ -35,19 +35,7 @@ def run_pair(first, second, parallel):
     """Call ``first()`` and ``second()`` (nogil kernels on disjoint data), on two threads
     when ``parallel`` holds and there is more than one worker (``cdt.WORKERS``, else the
     number of cores). Returns both results."""
-    if not parallel or _workers() < 2:
-        return first(), second()
-    out = [None]
-
-    def other():
-        out[0] = second()
-    thread = threading.Thread(target=other)
-    thread.start()
-    try:
-        a = first()
-    finally:
-        thread.join()
-    return a, out[0]
+    return tuple(run_tasks([first, second], _workers() if parallel else 1))
 
 
 @njit(cache=True, nogil=True, _nrt=False)

@@ -13,6 +13,7 @@ from functools import partial
 import numpy as np
 
 from ..build.incremental import points_are_ordinary
+from ..build.parallel import run_in_pool
 from ..derive import clip as _clip
 from ..derive import graphs as _graphs
 from ..derive import locate as _locate
@@ -25,13 +26,6 @@ __all__ = ["Voronoi", "CellList"]
 
 #: the fewest triangles for which ``voronoi()`` uses more than one thread
 VORONOI_PARALLEL_MIN = 100_000
-
-
-def _run_pool(pool, tasks):
-    """The results of the zero-argument ``tasks``: the first on this thread, the others on
-    ``pool``'s threads (the kernels release the GIL)."""
-    later = [pool.submit(task) for task in tasks[1:]]
-    return [tasks[0]()] + [f.result() for f in later]
 
 
 def _as_queries(xy):
@@ -135,7 +129,7 @@ class _Derived:
         middle = np.zeros(2) if box is None else 0.5 * (box[:2] + box[2:])
         parts = workers if tri.shape[0] >= VORONOI_PARALLEL_MIN else 1
         pool = ThreadPoolExecutor(parts - 1) if parts > 1 else None
-        run = _clip.run_serial if pool is None else partial(_run_pool, pool)
+        run = _clip.run_serial if pool is None else partial(run_in_pool, pool)
         try:
             centers, rp, rv, rd, cocircular, reach = _voronoi.dual_pass(
                 p, tri, nbr, middle, ordinary, run, parts)

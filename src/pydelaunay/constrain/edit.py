@@ -188,6 +188,28 @@ def locate(pts, tv, tn, start, px, py, rng, orient, budget):
     return t, -2, 0
 
 
+@njit(cache=True, inline="always")
+def split_at(tv, tn, tc, vt, t, where, on_edge, v, ntri, stack):
+    """Split triangle ``t`` at the new vertex ``v``: with ``on_edge``, the edge opposite its
+    corner ``where`` (and the triangle across it) into four, else ``t`` into three; the new
+    triangles take slots ``ntri`` and ``ntri + 1``. ``stack`` receives the corners opposite
+    ``v`` for ``legalize_around``; returns their count."""
+    if on_edge:
+        c = 4 * t + where
+        u = tn[c] >> 2
+        c_split_edge(tv, tn, tc, vt, c, v, ntri, ntri + 1)
+        stack[0] = 4 * t + 2
+        stack[1] = 4 * ntri + 2
+        stack[2] = 4 * u + 2
+        stack[3] = 4 * (ntri + 1) + 2
+        return 4
+    c_split_triangle(tv, tn, tc, vt, t, v, ntri, ntri + 1)
+    stack[0] = 4 * t + 2
+    stack[1] = 4 * ntri + 2
+    stack[2] = 4 * (ntri + 1) + 2
+    return 3
+
+
 @njit(_nrt=False, inline="always")
 def insert_point(pts, nv, tv, tn, tc, vt, ntri, start, stack, rng, pieces, orient, incircle):
     """Insert vertex ``nv`` (its coordinates already in ``pts[nv]``) into the constrained
@@ -208,29 +230,10 @@ def insert_point(pts, nv, tv, tn, tc, vt, ntri, start, stack, rng, pieces, orien
         return ON_VERTEX - 1, ntri
     if zeros == 2:
         return tv[4 * t + where], ntri
-    if zeros == 1:
-        c = 4 * t + where
-        u = tn[c] >> 2
-        t3 = ntri
-        t4 = ntri + 1
-        if tc[c] >= 0:
-            pieces[tc[c]] += 1
-        c_split_edge(tv, tn, tc, vt, c, nv, t3, t4)
-        ntri += 2
-        stack[0] = 4 * t + 2
-        stack[1] = 4 * t3 + 2
-        stack[2] = 4 * u + 2
-        stack[3] = 4 * t4 + 2
-        sp = 4
-    else:
-        t1 = ntri
-        t2 = ntri + 1
-        c_split_triangle(tv, tn, tc, vt, t, nv, t1, t2)
-        ntri += 2
-        stack[0] = 4 * t + 2
-        stack[1] = 4 * t1 + 2
-        stack[2] = 4 * t2 + 2
-        sp = 3
+    if zeros == 1 and tc[4 * t + where] >= 0:
+        pieces[tc[4 * t + where]] += 1
+    sp = split_at(tv, tn, tc, vt, t, where, zeros == 1, nv, ntri, stack)
+    ntri += 2
     legalize_around(pts, tv, tn, tc, vt, nv, stack, sp, orient, incircle)
     return nv, ntri
 

@@ -38,8 +38,7 @@ from ..build.incremental import (_incircle_any, _incircle_ordinary, _orient_any,
                                  _orient_ordinary)
 from ..constrain.conform import TOO_MANY_STEINER, _find_edge, boundary_edge, conform_any, \
     conform_ordinary
-from ..constrain.edit import NEED_ROOM, OK, c_split_edge, c_split_triangle, legalize_around, \
-    locate
+from ..constrain.edit import NEED_ROOM, OK, legalize_around, locate, split_at
 from ..mesh.topology import prv
 from .cavity import fan_insert, probe
 from .placement import _in_cluster, _segment_of, _steiner_point
@@ -314,30 +313,12 @@ def refine(pts, nv, tv, tn, tc, vt, ntri, code, area_bound, qa, qb, nq, center, 
                           rstats[R_TOKEN], at, stack, orient):
             # (a cavity whose fan would not be valid: split and flip instead)
             rstats[R_FLIPPED] += 1
-            if zeros == 1:
-                # on an unconstrained edge (a constrained one would have been encroached)
-                e = 4 * w + where
-                u = tn[e] >> 2
-                t3 = ntri
-                t4 = ntri + 1
-                c_split_edge(tv, tn, tc, vt, e, v, t3, t4)
-                code[t3] = code[w]
-                code[t4] = code[u]
-                stack[0] = 4 * w + 2
-                stack[1] = 4 * t3 + 2
-                stack[2] = 4 * u + 2
-                stack[3] = 4 * t4 + 2
-                sp = 4
-            else:
-                t1 = ntri
-                t2 = ntri + 1
-                c_split_triangle(tv, tn, tc, vt, w, v, t1, t2)
-                code[t1] = code[w]
-                code[t2] = code[w]
-                stack[0] = 4 * w + 2
-                stack[1] = 4 * t1 + 2
-                stack[2] = 4 * t2 + 2
-                sp = 3
+            # (on an unconstrained edge, zeros == 1: a constrained one would have been
+            # encroached); the new triangles take the codes of the ones they split
+            across = code[tn[4 * w + where] >> 2] if zeros == 1 else code[w]
+            sp = split_at(tv, tn, tc, vt, w, where, zeros == 1, v, ntri, stack)
+            code[ntri] = code[w]
+            code[ntri + 1] = across
             legalize_around(pts, tv, tn, tc, vt, v, stack, sp, orient, incircle)
         ntri += 2
         nv += 1

@@ -39,38 +39,42 @@ def _cell_keys(points, xmin, xmax, ymin, ymax, keys):
         keys[i] = np.uint32(k)
 
 
-@njit(cache=True)
-def sort_key_runs(points, keys, order, start):
-    """Put each run of equal ``keys[i]`` (``i >= start``; ``keys`` sorted, ``keys[i]`` the
-    key of row ``order[i]``) in (x, y) order of ``points``, so that equal points, which
-    have equal keys, come in a row. Returns the number of rows in runs (0: ``order``
-    unchanged). Shell sort (Ciura's gaps, extended by factors 2.25): runs are short, and a
-    long one (many points in one cell or at one distance) costs about n^1.3. Shared with
-    ``sweephull.py``."""
-    n = order.shape[0]
+@njit(cache=True, _nrt=False)
+def sort_key_runs(points, labels, keys):
+    """Put each run of equal ``keys`` (sorted; ``keys[i]`` the key of row ``i``) in (x, y)
+    order, moving the rows of ``points`` and ``labels`` in place, so that equal points,
+    which have equal keys, come in a row. Returns the number of rows in runs. Shell sort
+    (Ciura's gaps, extended by factors 2.25): runs are short (on uniform points a few
+    hundred pairs in a million rows), and a long one (many points in one cell) costs about
+    its length^1.3. Only the rows of runs are read twice: a single row is skipped."""
+    n = keys.shape[0]
     moved = 0
-    i = start
+    i = 0
     while i < n:
         j = i + 1
         while j < n and keys[j] == keys[i]:
             j += 1
         if j - i > 1:
             moved += j - i
-        for g in SHELL_GAPS:
-            if g >= j - i:
-                continue
-            for a in range(i + g, j):
-                r = order[a]
-                x = points[r, 0]
-                y = points[r, 1]
-                b = a
-                while b - g >= i:
-                    q = order[b - g]
-                    if points[q, 0] < x or (points[q, 0] == x and points[q, 1] <= y):
-                        break
-                    order[b] = q
-                    b -= g
-                order[b] = r
+            for g in SHELL_GAPS:
+                if g >= j - i:
+                    continue
+                for a in range(i + g, j):
+                    x = points[a, 0]
+                    y = points[a, 1]
+                    r = labels[a]
+                    b = a
+                    while b - g >= i:
+                        c = b - g
+                        if points[c, 0] < x or (points[c, 0] == x and points[c, 1] <= y):
+                            break
+                        points[b, 0] = points[c, 0]
+                        points[b, 1] = points[c, 1]
+                        labels[b] = labels[c]
+                        b = c
+                    points[b, 0] = x
+                    points[b, 1] = y
+                    labels[b] = r
         i = j
     return moved
 

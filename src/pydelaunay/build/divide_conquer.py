@@ -389,11 +389,8 @@ def triangulate(pts, log=None):
     labels = np.empty(n, dtype=np.int32)
     skeys = np.empty(n, dtype=np.uint32)
     _gather(pts, order, keys, spts, labels, skeys)
-    within = np.arange(n)
-    if sort_key_runs(spts, skeys, within, 0):
-        # why: points sharing a cell, in (x, y) order so that equal points are adjacent
-        spts = np.ascontiguousarray(spts[within])
-        labels = labels[within]
+    # why: points sharing a cell, in (x, y) order so that equal points are adjacent
+    sort_key_runs(spts, labels, skeys)
     dup_rows = np.full(n, -1, dtype=np.int64)
     nv = _drop_duplicates(spts, labels, skeys, dup_rows)
     del order, keys

@@ -100,11 +100,8 @@ def _prepare_side(pts, keys, below, side, start, count, spts, labels, skeys, dup
     lab = labels[start:start + count]
     sk = skeys[start:start + count]
     dc._gather(pts, perm, keys, p, lab, sk)
-    within = np.arange(count)
-    if dc.sort_key_runs(p, sk, within, 0):
-        # why: points sharing a cell, in (x, y) order so that equal points are adjacent
-        p[:] = p[within]
-        lab[:] = lab[within]
+    # why: points sharing a cell, in (x, y) order so that equal points are adjacent
+    dc.sort_key_runs(p, lab, sk)
     return dc._drop_duplicates(p, lab, sk, dup_rows)
 
 

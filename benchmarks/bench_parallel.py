@@ -66,7 +66,7 @@ def phases(pts):
     """Seconds spent in each step of one two-threaded build (kernels wrapped by timers;
     the two sides' steps overlap, so they add up to more than the wall time)."""
     spent = {}
-    names = {"_keys_part": "keys (2 halves)", "_ordinary": "predicate check",
+    names = {"_bounds_part": "bounds+magnitudes (2 halves)", "_keys_part": "keys (2 halves)",
              "side_ordinary": "sort+dedup+build (2 sides)", "side_any": "sort+dedup+build (2 sides)",
              "_number_part": "extract: number (2 halves)", "_link_part": "extract: link (2 halves)"}
     saved = {name: getattr(parallel, name) for name in names}

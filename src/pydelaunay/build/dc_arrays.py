@@ -8,6 +8,8 @@ duplicates dropped, and the extraction of the faces of the quad-edge structure i
 import numpy as np
 from numba import njit
 
+from .order import radix_sort_pairs
+
 KEY_BITS = 32            # cells: 2^16 per axis
 # gaps of the shell sort of a cell's points (Ciura's sequence, extended by 2.25)
 _gaps = [1, 4, 10, 23, 57, 132, 301, 701]
@@ -29,14 +31,22 @@ def _cell_keys(points, xmin, xmax, ymin, ymax, keys):
     top = (1 << (KEY_BITS // 2)) - 1
     scale = 0.0
     if span > 0.0:
-        scale = 0.5 * top / span
+        # (the offsets below are halved as the span is: the cells cover the square)
+        scale = top / span
     for i in range(n):
         cx = min(max(int((0.5 * points[i, 0] - 0.5 * xmin) * scale), 0), top)
         cy = min(max(int((0.5 * points[i, 1] - 0.5 * ymin) * scale), 0), top)
-        k = 0
-        for b in range(KEY_BITS // 2 - 1, -1, -1):
-            k = (k << 2) | (((cx >> b) & 1) << 1) | ((cy >> b) & 1)
-        keys[i] = np.uint32(k)
+        keys[i] = np.uint32((_spread_bits(cx) << 1) | _spread_bits(cy))
+
+
+@njit(cache=True, inline="always")
+def _spread_bits(c):
+    """Bit k of the 16-bit ``c`` moved to bit 2k (the others 0), by four shift-and-mask
+    steps of halving width."""
+    c = (c | (c << 8)) & 0x00FF00FF
+    c = (c | (c << 4)) & 0x0F0F0F0F
+    c = (c | (c << 2)) & 0x33333333
+    return (c | (c << 1)) & 0x55555555
 
 
 @njit(cache=True, _nrt=False)
@@ -79,16 +89,19 @@ def sort_key_runs(points, labels, keys):
     return moved
 
 
-@njit(cache=True)
-def _gather(points, order, keys, spts, labels, skeys):
-    """``spts``, ``labels`` and ``skeys``: the points, their rows and their keys in the
-    order ``order``."""
-    for i in range(order.shape[0]):
-        r = order[i]
+@njit(cache=True, nogil=True)
+def sort_gather(points, k, rows, spts, labels, skeys):
+    """``spts``, ``labels`` and ``skeys``: the points of the input ``rows`` (int32), their
+    rows and their keys ``k``, sorted stably by key (``order.radix_sort_pairs``; ``k`` and
+    ``rows`` are clobbered). Each key travels with its row, so the gather reads only the
+    points out of order."""
+    ks, rs = radix_sort_pairs(k, rows, KEY_BITS, np.empty_like(k), np.empty_like(rows))
+    for i in range(ks.shape[0]):
+        r = rs[i]
         spts[i, 0] = points[r, 0]
         spts[i, 1] = points[r, 1]
         labels[i] = r
-        skeys[i] = keys[r]
+        skeys[i] = ks[i]
 
 
 @njit(cache=True)

@@ -42,13 +42,13 @@ edges fit after the right side's range (a merge adds at most one per vertex).
 import numpy as np
 from numba import njit
 
-from .dc_arrays import KEY_BITS, _cell_keys, _drop_duplicates, _extract, _gather, _outer_face, sort_key_runs
+from .dc_arrays import (KEY_BITS, _cell_keys, _drop_duplicates, _extract, _outer_face,
+                        sort_gather, sort_key_runs)
 from .dc_merge import (A_FREE, A_NEXT, S_CUTS_EXACT, S_HULL_STEPS, S_ORIENT, S_ORIENT_EXACT,
                        STAT_NAMES, _connect, _make_edge, _orient_v, _splice, merge_halves)
 from .incremental import (ALL_COLLINEAR, OK, SINGLE_POINT, _incircle_any,
                           _incircle_ordinary, _orient_any, _orient_ordinary,
                           incircle_call, orient_call, points_are_ordinary)
-from .order import radix_argsort
 from .tracelog import K_LEAF, NONE, event, relabel
 
 LEAF = 3                 # subproblems of 2 or 3 points are triangulated directly
@@ -383,17 +383,15 @@ def triangulate(pts, log=None):
     n = pts.shape[0]
     keys = np.empty(n, dtype=np.uint32)
     _cell_keys(pts, pts[:, 0].min(), pts[:, 0].max(), pts[:, 1].min(), pts[:, 1].max(), keys)
-    order = radix_argsort(keys.copy(), KEY_BITS, np.empty(n, dtype=np.int64),
-                          np.empty(n, dtype=np.uint32), np.empty(n, dtype=np.int64))
     spts = np.empty((n, 2), dtype=np.float64)
     labels = np.empty(n, dtype=np.int32)
     skeys = np.empty(n, dtype=np.uint32)
-    _gather(pts, order, keys, spts, labels, skeys)
+    sort_gather(pts, keys, np.arange(n, dtype=np.int32), spts, labels, skeys)
     # why: points sharing a cell, in (x, y) order so that equal points are adjacent
     sort_key_runs(spts, labels, skeys)
     dup_rows = np.full(n, -1, dtype=np.int64)
     nv = _drop_duplicates(spts, labels, skeys, dup_rows)
-    del order, keys
+    del keys
     stats = {name: 0 for name in STAT_NAMES}
     stats.update(flips=0, triangles_created=0, triangles_destroyed=0,
                  duplicates=int(n - nv))

@@ -131,16 +131,32 @@ def radix_argsort(keys, bits, order, k_out, o_out):
     """Stable LSD radix argsort of uint32 ``keys`` < 2**bits; on return ``keys`` holds the
     keys in sorted order.
 
-    Keys travel with their indices so that every pass reads sequentially; the histograms
-    of all passes are counted in one read. ``order``, ``k_out`` and ``o_out`` are scratch of
-    the keys' length; returns the permutation (one of ``order`` and ``o_out``).
+    ``order``, ``k_out`` and ``o_out`` are scratch of the keys' length; returns the
+    permutation (one of ``order`` and ``o_out``). See ``radix_sort_pairs``.
     """
     n = keys.shape[0]
     for i in range(n):
         order[i] = i
+    k_in, order = radix_sort_pairs(keys, order, bits, k_out, o_out)
+    if k_in is not keys:
+        for i in range(n):
+            keys[i] = k_in[i]
+    return order
+
+
+@njit(cache=True, nogil=True)
+def radix_sort_pairs(keys, values, bits, k_tmp, v_tmp):
+    """Stable LSD radix sort of unsigned ``keys`` < 2**bits, each carrying its ``values``
+    entry; returns the sorted keys and values (each either the input or the scratch array
+    ``k_tmp`` / ``v_tmp`` of the same length and type; the other is clobbered).
+
+    Keys travel with their values so that every pass reads sequentially; the histograms
+    of all passes are counted in one read, and a pass on a constant digit is skipped.
+    """
+    n = keys.shape[0]
     passes = (bits + RADIX_BITS - 1) // RADIX_BITS
     if n < 2 or passes == 0:
-        return order
+        return keys, values
     nb = 1 << RADIX_BITS
     mask = np.uint32(nb - 1)
     count = np.zeros((passes, nb), dtype=np.int64)
@@ -149,10 +165,13 @@ def radix_argsort(keys, bits, order, k_out, o_out):
         for q in range(passes):
             count[q, np.int64((k >> np.uint32(q * RADIX_BITS)) & mask)] += 1
     k_in = keys
+    v_in = values
+    k_out = k_tmp
+    v_out = v_tmp
+    start = np.empty(nb, dtype=np.int64)
     for q in range(passes):
         if count[q].max() == n:  # a constant digit needs no pass
             continue
-        start = np.empty(nb, dtype=np.int64)
         total = 0
         for b in range(nb):
             start[b] = total
@@ -164,13 +183,10 @@ def radix_argsort(keys, bits, order, k_out, o_out):
             j = start[b]
             start[b] = j + 1
             k_out[j] = k
-            o_out[j] = order[i]
+            v_out[j] = v_in[i]
         k_in, k_out = k_out, k_in
-        order, o_out = o_out, order
-    if k_in is not keys:
-        for i in range(n):
-            keys[i] = k_in[i]
-    return order
+        v_in, v_out = v_out, v_in
+    return k_in, v_in
 
 
 def gather_rows(points, order):

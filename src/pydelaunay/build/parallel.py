@@ -8,11 +8,12 @@ two Python threads in numba kernels compiled with ``nogil=True``, so they really
 once; the merge along the cut (the rising bubble, O(sqrt n) steps on uniform points) runs
 after both, on the calling thread. Everything else that is linear in n is split too:
 
-1. the cell keys of each half of the rows, and their minimum and maximum, which give the
-   root's cut without sorting: the highest bit in which any two keys differ is the highest
+1. the bounds of each half of the rows (with the magnitudes that decide which predicates
+   are exact on them), then the cell keys of each half, and their minimum and maximum,
+   which give the root's cut without sorting: the highest bit in which any two keys differ is the highest
    bit of ``min ^ max``, and every key below ``(min >> bit | 1) << bit`` is on the left;
-2. per side (one thread each): the side's rows in input order, their radix sort by key,
-   the gather, the (x, y) order of runs of equal keys and the removal of duplicates (equal
+2. per side (one thread each): the side's rows in input order, their radix sort by key
+   (each key carrying its row), the gather, the (x, y) order of runs of equal keys and the removal of duplicates (equal
    points have equal keys, so they are on one side), then ``_build`` on the side's rows;
 3. the extraction of the public arrays in two halves of the edge slots: a triangle belongs
    to its smallest directed edge (so each is written by exactly one thread); the left half
@@ -48,7 +49,6 @@ from numba import njit
 
 from . import divide_conquer as dc
 from .incremental import ALL_COLLINEAR, OK, points_are_ordinary
-from .order import radix_argsort
 
 # below this many points one thread is faster (thread start-up and the split passes cost
 # about as much as they save; measured with benchmarks/bench_parallel.py)
@@ -58,22 +58,58 @@ PIECES = 2
 
 # ---------------------------------------------------------------------------------------
 # kernels, each run on one thread with the GIL released
+@njit(cache=True, nogil=True, _nrt=False)
+def _bounds_part(pts, lo, hi):
+    """The bounds ``(xmin, xmax, ymin, ymax)`` of rows ``lo..hi-1`` (at least one) and the
+    smallest nonzero and the largest coordinate magnitude (inf and 0 when every coordinate
+    is 0), what ``points_are_ordinary`` depends on: one pass over the rows."""
+    xmin = xmax = pts[lo, 0]
+    ymin = ymax = pts[lo, 1]
+    low = np.inf
+    high = 0.0
+    for i in range(lo, hi):
+        x = pts[i, 0]
+        y = pts[i, 1]
+        xmin = min(xmin, x)
+        xmax = max(xmax, x)
+        ymin = min(ymin, y)
+        ymax = max(ymax, y)
+        ax = abs(x)
+        ay = abs(y)
+        high = max(high, max(ax, ay))
+        low = min(low, min(ax if ax != 0.0 else np.inf, ay if ay != 0.0 else np.inf))
+    return xmin, xmax, ymin, ymax, low, high
+
+
+@njit(cache=True)
+def _magnitudes_ordinary(low, high):
+    """``points_are_ordinary`` of a point set whose smallest nonzero and largest coordinate
+    magnitudes are ``low`` and ``high`` (it depends on nothing else)."""
+    if high == 0.0:
+        return True
+    return points_are_ordinary(np.array([[high, low]]))
+
+
+@njit(cache=True)
+def _ordinary(pts):
+    """``points_are_ordinary(pts)`` by way of ``_bounds_part`` (what the driver computes)."""
+    b = _bounds_part(pts, 0, pts.shape[0])
+    return _magnitudes_ordinary(b[4], b[5])
+
+
 @njit(cache=True, nogil=True)
-def _keys_part(pts, lo, hi, xmin, xmax, ymin, ymax, keys):
+def _keys_part(pts, lo, hi, xmin, xmax, ymin, ymax, keys, dup_rows):
     """Cell keys of rows ``lo..hi-1`` (``divide_conquer._cell_keys`` on the whole set's
-    bounds); returns their minimum and maximum."""
+    bounds) and ``dup_rows[lo:hi] = -1`` (no duplicate yet); returns the keys' minimum and
+    maximum."""
     dc._cell_keys(pts[lo:hi], xmin, xmax, ymin, ymax, keys[lo:hi])
+    dup_rows[lo:hi] = -1
     kmin = keys[lo]
     kmax = keys[lo]
     for i in range(lo + 1, hi):
         kmin = min(kmin, keys[i])
         kmax = max(kmax, keys[i])
     return kmin, kmax
-
-
-@njit(cache=True, nogil=True)
-def _ordinary(pts):
-    return points_are_ordinary(pts)
 
 
 @njit(cache=True, nogil=True)
@@ -84,7 +120,7 @@ def _prepare_side(pts, keys, below, side, start, count, spts, labels, skeys, dup
     with duplicates dropped (recorded in ``dup_rows``). Returns the side's distinct count:
     they are the first rows of its range."""
     n = keys.shape[0]
-    rows = np.empty(count, dtype=np.int64)
+    rows = np.empty(count, dtype=np.int32)
     k = np.empty(count, dtype=np.uint32)
     j = 0
     for i in range(n):
@@ -92,14 +128,10 @@ def _prepare_side(pts, keys, below, side, start, count, spts, labels, skeys, dup
             rows[j] = i
             k[j] = keys[i]
             j += 1
-    perm = radix_argsort(k, dc.KEY_BITS, np.empty(count, dtype=np.int64),
-                         np.empty(count, dtype=np.uint32), np.empty(count, dtype=np.int64))
-    for a in range(count):
-        perm[a] = rows[perm[a]]
     p = spts[start:start + count]
     lab = labels[start:start + count]
     sk = skeys[start:start + count]
-    dc._gather(pts, perm, keys, p, lab, sk)
+    dc.sort_gather(pts, k, rows, p, lab, sk)
     # why: points sharing a cell, in (x, y) order so that equal points are adjacent
     dc.sort_key_runs(p, lab, sk)
     return dc._drop_duplicates(p, lab, sk, dup_rows)
@@ -262,13 +294,16 @@ def split_edges(pts, pool, rows=None):
     the root does not split (see ``triangulate``). ``rows``: the rows of ``spts`` (at least
     n; more leave room for vertices added later by the caller)."""
     n = pts.shape[0]
-    bounds = (pts[:, 0].min(), pts[:, 0].max(), pts[:, 1].min(), pts[:, 1].max())
-    keys = np.empty(n, dtype=np.uint32)
     half = n // 2
-    (lo0, hi0), (lo1, hi1), ordinary = run_in_pool(pool, [
-        lambda: _keys_part(pts, 0, half, *bounds, keys),
-        lambda: _keys_part(pts, half, n, *bounds, keys),
-        lambda: _ordinary(pts)])
+    b0, b1 = run_in_pool(pool, [lambda: _bounds_part(pts, 0, half),
+                                lambda: _bounds_part(pts, half, n)])
+    bounds = (min(b0[0], b1[0]), max(b0[1], b1[1]), min(b0[2], b1[2]), max(b0[3], b1[3]))
+    ordinary = _magnitudes_ordinary(min(b0[4], b1[4]), max(b0[5], b1[5]))
+    keys = np.empty(n, dtype=np.uint32)
+    dup_rows = np.empty(n, dtype=np.int64)
+    (lo0, hi0), (lo1, hi1) = run_in_pool(pool, [
+        lambda: _keys_part(pts, 0, half, *bounds, keys, dup_rows),
+        lambda: _keys_part(pts, half, n, *bounds, keys, dup_rows)])
     kmin = int(min(lo0, lo1))
     diff = kmin ^ int(max(hi0, hi1))
     if diff == 0:
@@ -282,7 +317,6 @@ def split_edges(pts, pool, rows=None):
     spts = np.empty((max(n, rows or 0), 2), dtype=np.float64)
     labels = np.empty(n, dtype=np.int32)
     skeys = np.empty(n, dtype=np.uint32)
-    dup_rows = np.full(n, -1, dtype=np.int64)
     q = np.empty(8 * (4 * n + 6), dtype=np.int32)
     sts = [np.zeros(2 + len(dc.STAT_NAMES), dtype=np.int64) for _ in range(PIECES)]
     starts = (0, n_left)

@@ -92,10 +92,10 @@ def sort_key_runs(points, labels, keys):
 @njit(cache=True, nogil=True)
 def sort_gather(points, k, rows, spts, labels, skeys):
     """``spts``, ``labels`` and ``skeys``: the points of the input ``rows`` (int32), their
-    rows and their keys ``k``, sorted stably by key (``order.radix_sort_pairs``; ``k`` and
-    ``rows`` are clobbered). Each key travels with its row, so the gather reads only the
-    points out of order."""
-    ks, rs = radix_sort_pairs(k, rows, KEY_BITS, np.empty_like(k), np.empty_like(rows))
+    rows and their keys ``k``, sorted stably by key (``order.radix_sort_pairs``, with
+    ``skeys`` and ``labels`` as its scratch; ``k`` and ``rows`` are clobbered). Each key
+    travels with its row, so the gather reads only the points out of order."""
+    ks, rs = radix_sort_pairs(k, rows, KEY_BITS, skeys, labels)
     for i in range(ks.shape[0]):
         r = rs[i]
         spts[i, 0] = points[r, 0]

@@ -112,6 +112,15 @@ def _keys_part(pts, lo, hi, xmin, xmax, ymin, ymax, keys, dup_rows):
     return kmin, kmax
 
 
+@njit(cache=True, _nrt=False)
+def _count_below(keys, below):
+    """The number of ``keys`` below ``below`` (the rows left of the root's cut)."""
+    c = 0
+    for i in range(keys.shape[0]):
+        c += keys[i] < below
+    return c
+
+
 @njit(cache=True, nogil=True)
 def _prepare_side(pts, keys, below, side, start, count, spts, labels, skeys, dup_rows):
     """Rows ``start .. start + count - 1`` of ``spts`` / ``labels`` / ``skeys`` receive the
@@ -120,14 +129,18 @@ def _prepare_side(pts, keys, below, side, start, count, spts, labels, skeys, dup
     with duplicates dropped (recorded in ``dup_rows``). Returns the side's distinct count:
     they are the first rows of its range."""
     n = keys.shape[0]
-    rows = np.empty(count, dtype=np.int32)
-    k = np.empty(count, dtype=np.uint32)
+    # branch-free compaction (the sides interleave at random in input order): every row is
+    # written at ``j``, which advances past the side's rows only; one spare slot at the end
+    rows = np.empty(count + 1, dtype=np.int32)
+    k = np.empty(count + 1, dtype=np.uint32)
     j = 0
     for i in range(n):
-        if (keys[i] >= below) == (side == 1):
-            rows[j] = i
-            k[j] = keys[i]
-            j += 1
+        key = keys[i]
+        rows[j] = i
+        k[j] = key
+        j += (key >= below) == (side == 1)
+    rows = rows[:count]
+    k = k[:count]
     p = spts[start:start + count]
     lab = labels[start:start + count]
     sk = skeys[start:start + count]
@@ -310,7 +323,7 @@ def split_edges(pts, pool, rows=None):
         return None            # why: every point in one finest cell: cut by medians
     bit = diff.bit_length() - 1
     below = ((kmin >> bit) | 1) << bit
-    n_left = int(np.count_nonzero(keys < np.uint32(below)))
+    n_left = _count_below(keys, np.uint32(below))
     if n_left < 2 or n - n_left < 2:
         return None            # why: one point alone beyond the cut: cut by medians
     axis = 1 - (bit & 1)       # odd bits are x bits

@@ -49,19 +49,28 @@ def test_fans_give_the_constrained_delaunay_triangulation(seed, insertion):
 
 def test_queue_pops_worst_bucket_first_and_oldest_first_within():
     qent, qhead = Q.new_queue(16)
-    keys = [1.5, 40.0, 1.5, math.inf, 0.7, 40.0]
+    # ratio keys (bad angles) and area excesses (good angles, too large)
+    keys = [("r", 1.5), ("r", 40.0), ("a", 3.0), ("r", 1.5), ("r", math.inf), ("a", 1.5),
+            ("a", 1000.0), ("r", 0.7), ("r", 40.0), ("a", 2.5)]
     nh = 0
-    for i, key in enumerate(keys):
-        nh = Q.queue_push(qent, qhead, nh, Q.bucket_of(key), i, i, i + 1, i + 2)
+    for i, (kind, key) in enumerate(keys):
+        bucket = Q.ratio_bucket(key) if kind == "r" else Q.size_bucket(key)
+        nh = Q.queue_push(qent, qhead, nh, bucket, i, i, i + 1, i + 2)
     order = []
     while nh:
         nh, bucket, slot, a, b, c = Q.queue_pop(qent, qhead, nh)
         assert (a, b, c) == (slot, slot + 1, slot + 2)
         order.append(slot)
-    assert order == [3, 1, 5, 0, 2, 4]
-    # buckets are monotone in the ratio and 0.5 % apart
-    assert Q.bucket_of(1.0) < Q.bucket_of(1.006) <= Q.bucket_of(1.01) < Q.bucket_of(2.0)
-    assert Q.bucket_of(1e-300) == 0 and Q.bucket_of(math.inf) == Q.NBUCKETS - 1
+    # every bad angle first (worst first, oldest first among equals), then the too large,
+    # largest first; 3.0 and 2.5 times the bound share a bucket (one per doubling)
+    assert order == [4, 1, 8, 0, 3, 7, 6, 2, 9, 5]
+    # ratio buckets are monotone in the ratio and 0.5 % apart
+    rb = Q.ratio_bucket
+    assert rb(1.0) < rb(1.006) <= rb(1.01) < rb(2.0)
+    assert rb(1e-300) == Q.RATIO_BASE and rb(math.inf) == Q.NBUCKETS - 1
+    sb = Q.size_bucket
+    assert sb(1.0001) == sb(1.99) == 0 < sb(2.0) == sb(3.9) < sb(4.0) < sb(1e300) < Q.RATIO_BASE
+    assert sb(math.inf) == Q.RATIO_BASE - 1
 
 
 def test_queue_reuses_popped_entries_and_compacts_stale_ones():

@@ -7,8 +7,9 @@ The loop, worst triangle first:
    conforming kernel of ``constrain.conform`` (midpoints, concentric power-of-two shells
    around vertices where segments meet, so that small input angles do not make the splits
    chase each other for ever; Ruppert's and Shewchuk's rule).
-2. Pop the worst bad triangle (``quality.py`` judges, ``queue.py`` keeps them in buckets
-   by ratio, worst first); drop it when stale. Locate its circumcentre (or off-centre),
+2. Pop the worst bad triangle (``quality.py`` judges, ``queue.py`` keeps them in buckets:
+   those bad by their angle by ratio, worst first, then those only too large, largest
+   first); drop it when stale. Locate its circumcentre (or off-centre),
    exactly, starting from the triangle itself. When no subsegment is encroached every
    circumcentre lies in the domain (Ruppert's lemma); a centre found outside anyway (a
    rounded split point that bent a segment) leaves that triangle as it is, counted.
@@ -43,7 +44,7 @@ from ..mesh.topology import prv
 from .cavity import fan_insert, probe
 from .placement import _in_cluster, _segment_of, _steiner_point
 from .quality import badness, ratio_area
-from .queue import bucket_of, queue_compact, queue_pop, queue_push
+from .queue import queue_compact, queue_pop, queue_push
 
 
 BAD_WALK = 7            # a point location ran out of steps (a corrupt mesh)
@@ -73,9 +74,9 @@ def _push_star(pts, tv, tn, tc, vt, center, vseg, ends, v, code, area_bound, bou
     k = c0 - 4 * t
     for _ in range(budget):
         key = badness(pts, tv, tc, center, vseg, ends, t, code, area_bound, bound, floor2, qstats)
-        if key > 0.0:
+        if key >= 0:
             if nh < qent.shape[0] // 5:
-                nh = queue_push(qent, qhead, nh, bucket_of(key), t, tv[4 * t], tv[4 * t + 1],
+                nh = queue_push(qent, qhead, nh, key, t, tv[4 * t], tv[4 * t + 1],
                                 tv[4 * t + 2])
             else:
                 qstats[2] += 1          # dropped: the caller rescans the mesh
@@ -202,7 +203,7 @@ def refine(pts, nv, tv, tn, tc, vt, ntri, code, area_bound, qa, qb, nq, center, 
         # judged again now: what it was pushed for may have changed (a neighbour's vertex
         # has learned its segment since)
         if badness(pts, tv, tc, center, vseg, ends, t, code, area_bound, bound, floor2,
-                   recount) <= 0.0:
+                   recount) < 0:
             rstats[R_STALE] += 1
             continue
         offc_t = offc
@@ -358,8 +359,8 @@ def _initial_queue(pts, tv, tc, center, vseg, ends, ntri, code, area_bound, boun
     nh = 0
     for t in range(ntri):
         key = badness(pts, tv, tc, center, vseg, ends, t, code, area_bound, bound, floor2, qstats)
-        if key > 0.0:
-            nh = queue_push(qent, qhead, nh, bucket_of(key), t, tv[4 * t], tv[4 * t + 1],
+        if key >= 0:
+            nh = queue_push(qent, qhead, nh, key, t, tv[4 * t], tv[4 * t + 1],
                             tv[4 * t + 2])
     return nh
 
@@ -370,7 +371,7 @@ def count_bad(pts, tv, tc, center, vseg, ends, ntri, code, area_bound, bound, fl
     qstats = np.zeros(3, dtype=np.int64)
     m = 0
     for t in range(ntri):
-        if badness(pts, tv, tc, center, vseg, ends, t, code, area_bound, bound, floor2, qstats) > 0.0:
+        if badness(pts, tv, tc, center, vseg, ends, t, code, area_bound, bound, floor2, qstats) >= 0:
             out[m] = t
             m += 1
     return m

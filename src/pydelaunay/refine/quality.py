@@ -12,6 +12,7 @@ import math
 from numba import njit
 
 from ..mesh.topology import GHOST, nxt, prv
+from .queue import ratio_bucket, size_bucket
 
 
 @njit(cache=True, inline="always")
@@ -71,8 +72,9 @@ def _on_one_shell(pts, vseg, ends, p, q):
 
 @njit(cache=True, inline="always")
 def badness(pts, tv, tc, center, vseg, ends, t, code, area_bound, bound, floor2, stats):
-    """The queue key of slot ``t`` when it is a bad triangle of the domain, else -1: its
-    ratio (at least 1e-300 for a triangle bad only by its area). A triangle whose smallest
+    """The queue bucket of slot ``t`` when it is a bad triangle of the domain, else -1
+    (``queue.py``: by its ratio when its angle is bad, else by how far its area exceeds
+    its bound). A triangle whose smallest
     angle lies between two segments meeting at a vertex, or whose shortest edge joins two
     points on one shell around such a vertex (a small input angle, which no refinement can
     remove: Shewchuk 2002 section 7, Triangle's rule; ``vseg[v]`` is the segment a vertex
@@ -80,14 +82,14 @@ def badness(pts, tv, tc, center, vseg, ends, t, code, area_bound, bound, floor2,
     not bad for its angle; one whose shortest edge is below the size floor counts in
     ``stats[1]`` and is not bad at all."""
     if code[t] == 0:
-        return -1.0
+        return -1
     a = tv[4 * t]
     b = tv[4 * t + 1]
     c = tv[4 * t + 2]
     if a == GHOST or b == GHOST or c == GHOST:
-        return -1.0
+        return -1
     r, area, shortest, k = ratio_area(pts, a, b, c)
-    key = -1.0
+    key = -1
     if r > bound:
         # the smallest angle is at the corner opposite the shortest edge
         apex = tv[4 * t + k]
@@ -95,10 +97,10 @@ def badness(pts, tv, tc, center, vseg, ends, t, code, area_bound, bound, floor2,
                 _on_one_shell(pts, vseg, ends, tv[4 * t + nxt(k)], tv[4 * t + prv(k)]):
             stats[0] += 1
         else:
-            key = r
-    if key < 0.0 and area > area_bound[code[t]]:
-        key = max(r, 1e-300) if r < math.inf else 1e300
-    if key > 0.0 and shortest < floor2:
+            key = ratio_bucket(r)
+    if key < 0 and area > area_bound[code[t]]:
+        key = size_bucket(area / area_bound[code[t]]) if r < math.inf else ratio_bucket(r)
+    if key >= 0 and shortest < floor2:
         stats[1] += 1
-        return -1.0
+        return -1
     return key

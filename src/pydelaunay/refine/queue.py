@@ -1,13 +1,27 @@
-"""The bad-triangle queue of Delaunay refinement: buckets by quality, worst first.
+"""The bad-triangle queue of Delaunay refinement: buckets, worst first.
 
-Triangle keeps its bad triangles in 4096 first-in first-out lists by the smallest angle
-(Shewchuk 1996, *Triangle: engineering a 2D quality mesh generator*, section 5): pushing and
-popping cost O(1), where a binary heap pays a chain of cache misses on every pop, and most
-pops are of stale entries (the triangle was split or flipped since it was queued). Here the
-key is the circumradius-to-shortest-edge ratio ``r`` (``quality.badness``); bucket
-``floor(128 (log2 r + 1))``, so neighbouring buckets differ by 0.5 % in ``r``, and the
-worst bucket is popped first, oldest entry first within it. Each entry remembers its
-triangle's three vertices, so a stale one is recognised when popped (as in Triangle).
+Triangle keeps its bad triangles in 4096 first-in first-out lists (Shewchuk 1996, *Triangle:
+engineering a 2D quality mesh generator*, section 5): pushing and popping cost O(1), where a
+binary heap pays a chain of cache misses on every pop, and most pops are of stale entries
+(the triangle was split or flipped since it was queued). The buckets here:
+
+- a triangle bad by its angle is keyed by its circumradius-to-shortest-edge ratio ``r``
+  (``quality.badness``): bucket ``RATIO_BASE + floor(128 (log2 r + 1))``, so neighbouring
+  buckets differ by 0.5 % in ``r``; the worst goes first;
+- a triangle whose angles are good but whose area exceeds its bound is keyed by how many
+  times it exceeds it: bucket ``floor(log2(area / bound))`` below ``RATIO_BASE``, so the
+  largest (relative to its bound) goes first, after every triangle bad by its angle.
+
+The order matters for the count of triangles an area bound makes, not for correctness.
+Measured on the unit square at ``min_angle=30, max_area=1e-6`` (Triangle's ``pq30a1e-6``
+makes 1,584,879): keyed by the ratio like the skinny ones, 1,597,447 triangles; largest
+first, 1,564,380 with one bucket per doubling of the excess, 1,548,896 with two and
+1,530,438 with fifteen, but finer buckets interleave far-apart regions of the mesh and
+cost locality (15 per doubling took 1.45x as long), so one per doubling it is. Within a
+bucket the oldest entry goes first, which keeps consecutive insertions near each other.
+
+Each entry remembers its triangle's three vertices, so a stale one is recognised when
+popped (as in Triangle).
 
 Layout: ``qent`` holds entries of ``ENTRY`` int32 (slot, three vertices, next in its list);
 ``qhead`` holds the ``NBUCKETS`` list heads, the ``NBUCKETS`` tails, then the highest
@@ -20,6 +34,7 @@ import numpy as np
 from numba import njit
 
 NBUCKETS = 4096
+RATIO_BASE = 1024            # buckets below: triangles bad only by their area
 ENTRY = 5
 TOP = 2 * NBUCKETS          # qhead[TOP]: every bucket above it is empty
 FREE = TOP + 1              # qhead[FREE]: a freed entry (a list through ``next``), or -1
@@ -45,14 +60,26 @@ def grow_queue(qent, capacity):
 
 
 @njit(cache=True, inline="always")
-def bucket_of(key):
-    """The bucket of a ratio ``key > 0`` (``inf`` and huge ones in the last)."""
-    if not key < 2.0 ** 30:
+def ratio_bucket(r):
+    """The bucket of a triangle bad by its angle, of ratio ``r`` (``inf`` and huge ones in
+    the last)."""
+    if not r < 2.0 ** 30:
         return NBUCKETS - 1
-    b = int(128.0 * (math.log2(key) + 1.0))
+    b = RATIO_BASE + int(128.0 * (math.log2(r) + 1.0))
+    if b < RATIO_BASE:
+        return RATIO_BASE
+    return min(b, NBUCKETS - 1)
+
+
+@njit(cache=True, inline="always")
+def size_bucket(excess):
+    """The bucket of a triangle good in angle but ``excess > 1`` times its area bound."""
+    if not excess < 2.0 ** 1000:
+        return RATIO_BASE - 1
+    b = int(math.log2(excess))
     if b < 0:
         return 0
-    return min(b, NBUCKETS - 1)
+    return min(b, RATIO_BASE - 1)
 
 
 @njit(cache=True, inline="always")

@@ -110,7 +110,10 @@ def refine_mesh(I, code, area_bound, min_angle=0.0, max_steiner=None, snap=SNAP,
     qa = _grow(qa0.astype(np.int32), 2 * corners.size + 4 * capv + 64)
     qb = _grow(qb0.astype(np.int32), qa.shape[0])
     nq = corners.size
-    nbends0 = 64 + 4 * int(math.sqrt(capv))      # boundary splits grow like sqrt(vertices)
+    # boundary splits grow like sqrt(vertices): 3,729 for the 784,032 vertices of the unit
+    # square at max_area 1e-6 (4 sqrt(capv) was just short of them, and a full record
+    # stops the kernel for a second call)
+    nbends0 = 64 + 8 * int(math.sqrt(capv))
     bend_v = np.empty(nbends0, dtype=np.int32)
     bend_s = np.empty(nbends0, dtype=np.int32)
     nbend = 0

@@ -60,6 +60,29 @@ def test_offcenter_and_area_bound():
     assert areas(m).max() <= 2e-3
 
 
+def test_area_driven_meshes_take_no_more_triangles_than_triangle():
+    # the queue order of triangles only too large (largest first, refine/queue.py) is what
+    # keeps an area-driven mesh small; Triangle's counts for the same jobs (pq30a...) are
+    # the reference, and off-centres never make more than circumcentres
+    triangle = pytest.importorskip("triangle")
+    from pydelaunay.io import read_poly
+    p = read_poly(PLATE)
+    jobs = [("square", dict(vertices=SQUARE, segments=np.array(RING)), 1e-5),
+            ("plate", dict(vertices=p.vertices, segments=p.segments, holes=p.holes), 3e-3)]
+    for name, d, area in jobs:
+        got = {}
+        for how in ("circumcenter", "offcenter"):
+            m = pd.triangulate(d["vertices"], d["segments"], holes=d.get("holes"),
+                               min_angle=30, max_area=area, insertion=how)
+            assert min_angles(m).min() >= 30 - 1e-9 and areas(m).max() <= area
+            got[how] = m.triangles.shape[0]
+        m.check()
+        ref = triangle.triangulate({k: v for k, v in d.items() if v is not None},
+                                   f"pq30a{area:.6f}Q")["triangles"].shape[0]
+        assert got["offcenter"] <= got["circumcenter"], name
+        assert got["offcenter"] <= ref, (name, got, ref)
+
+
 def test_centroid_insertion_meets_the_area_bound():
     m = pd.triangulate(SQUARE, RING, max_area=0.01, insertion="centroid")
     m.check()

@@ -71,6 +71,29 @@ def _splitmix64(z):
     return z ^ (z >> np.uint64(31))
 
 
+@njit(cache=True, inline="always")
+def point_bounds(points, lo, hi):
+    """The bounds ``(xmin, xmax, ymin, ymax)`` of rows ``lo..hi-1`` (at least one) and the
+    smallest nonzero and the largest coordinate magnitude (inf and 0 when every coordinate
+    is 0), in one pass over the rows."""
+    xmin = xmax = points[lo, 0]
+    ymin = ymax = points[lo, 1]
+    low = np.inf
+    high = 0.0
+    for i in range(lo, hi):
+        x = points[i, 0]
+        y = points[i, 1]
+        xmin = min(xmin, x)
+        xmax = max(xmax, x)
+        ymin = min(ymin, y)
+        ymax = max(ymax, y)
+        ax = abs(x)
+        ay = abs(y)
+        high = max(high, max(ax, ay))
+        low = min(low, min(ax if ax != 0.0 else np.inf, ay if ay != 0.0 else np.inf))
+    return xmin, xmax, ymin, ymax, low, high
+
+
 @njit(cache=True)
 def brio_keys(points, seed, keys):
     """Write sort keys ``(round << 2 b) | hilbert_b`` (uint32) for every row of finite
@@ -82,17 +105,7 @@ def brio_keys(points, seed, keys):
     n = points.shape[0]
     if n == 0:
         return 0
-    xmin = points[0, 0]
-    xmax = xmin
-    ymin = points[0, 1]
-    ymax = ymin
-    for i in range(n):
-        x = points[i, 0]
-        y = points[i, 1]
-        xmin = min(xmin, x)
-        xmax = max(xmax, x)
-        ymin = min(ymin, y)
-        ymax = max(ymax, y)
+    xmin, xmax, ymin, ymax, _, _ = point_bounds(points, 0, n)
     # one scale for both axes keeps the curve's cells square; the extent is computed
     # with halves so that a span of two huge values of opposite sign cannot overflow
     span = max(0.5 * xmax - 0.5 * xmin, 0.5 * ymax - 0.5 * ymin)

@@ -49,6 +49,7 @@ from numba import njit
 
 from . import divide_conquer as dc
 from .incremental import ALL_COLLINEAR, OK, points_are_ordinary
+from .order import point_bounds
 
 # below this many points one thread is faster (thread start-up and the split passes cost
 # about as much as they save; measured with benchmarks/bench_parallel.py)
@@ -60,25 +61,9 @@ PIECES = 2
 # kernels, each run on one thread with the GIL released
 @njit(cache=True, nogil=True, _nrt=False)
 def _bounds_part(pts, lo, hi):
-    """The bounds ``(xmin, xmax, ymin, ymax)`` of rows ``lo..hi-1`` (at least one) and the
-    smallest nonzero and the largest coordinate magnitude (inf and 0 when every coordinate
-    is 0), what ``points_are_ordinary`` depends on: one pass over the rows."""
-    xmin = xmax = pts[lo, 0]
-    ymin = ymax = pts[lo, 1]
-    low = np.inf
-    high = 0.0
-    for i in range(lo, hi):
-        x = pts[i, 0]
-        y = pts[i, 1]
-        xmin = min(xmin, x)
-        xmax = max(xmax, x)
-        ymin = min(ymin, y)
-        ymax = max(ymax, y)
-        ax = abs(x)
-        ay = abs(y)
-        high = max(high, max(ax, ay))
-        low = min(low, min(ax if ax != 0.0 else np.inf, ay if ay != 0.0 else np.inf))
-    return xmin, xmax, ymin, ymax, low, high
+    """``order.point_bounds`` of rows ``lo..hi-1``: the bounds and the magnitudes that
+    ``points_are_ordinary`` depends on."""
+    return point_bounds(pts, lo, hi)
 
 
 @njit(cache=True)

@@ -225,14 +225,18 @@ def _number_part(q, lo, hi, labels, triangles, first, step):
 
 @njit(cache=True, nogil=True, _nrt=False)
 def _link_part(q, lo, hi, neighbors):
-    """``neighbors`` entries of the corners of directed edges ``lo..hi-1``: the triangle of
-    the reverse edge, -1 on the hull. Each entry has exactly one edge."""
-    for x in range(lo, hi):
+    """``neighbors`` entries of the corners of directed edges ``lo..hi-1`` (both even:
+    whole slots, an edge and its reverse together): the triangle of the reverse edge, -1
+    on the hull. Each entry has exactly one edge."""
+    for x in range(lo, hi, 2):
+        if q[4 * x] < 0:
+            continue                                          # a deleted slot
         c = q[4 * x + 3]
-        if c < 0 or q[4 * x] < 0:
-            continue
-        d = q[4 * (x ^ 1) + 3]
-        neighbors[c >> 2, c & 3] = (d >> 2) if d >= 0 else -1
+        d = q[4 * x + 7]
+        if c >= 0:
+            neighbors[c >> 2, c & 3] = (d >> 2) if d >= 0 else -1
+        if d >= 0:
+            neighbors[d >> 2, d & 3] = (c >> 2) if c >= 0 else -1
 
 
 # ---------------------------------------------------------------------------------------
@@ -376,6 +380,7 @@ def _extract(q, nedges, e0, labels, m, pool):
                       lambda: _number_part(q, cut, nedges, labels, triangles, m - 1, -1)])
     if min(got) < 0 or sum(got) != m:
         raise RuntimeError(f"internal error: {got} faces, expected {m}")
+    cut &= ~1
     run_in_pool(pool, [lambda: _link_part(q, 0, cut, neighbors),
                 lambda: _link_part(q, cut, nedges, neighbors)])
     return triangles, neighbors

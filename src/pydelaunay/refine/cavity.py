@@ -19,6 +19,7 @@ by flips instead: nothing has been changed yet.
 """
 from numba import njit
 
+from ..mesh.prefetch import prefetch
 from ..mesh.topology import GHOST, nxt, prv
 from ..predicates import in_diametral_circle
 
@@ -62,6 +63,9 @@ def probe(pts, tv, tn, tc, t, px, py, stamp, token, bfs, qa, qb, nq, incircle):
                 stamp[u] = token
                 bfs[tail] = u
                 tail += 1
+                # its marks and neighbours are read when its turn comes
+                prefetch(tc, 4 * u)
+                prefetch(tn, 4 * u)
     return nq, found, tail
 
 

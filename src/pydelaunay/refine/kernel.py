@@ -40,11 +40,12 @@ from ..build.incremental import (_incircle_any, _incircle_ordinary, _orient_any,
 from ..constrain.conform import TOO_MANY_STEINER, _find_edge, boundary_edge, conform_any, \
     conform_ordinary
 from ..constrain.edit import NEED_ROOM, OK, legalize_around, locate, split_at
+from ..mesh.prefetch import prefetch
 from ..mesh.topology import prv
 from .cavity import fan_insert, probe
 from .placement import _in_cluster, _segment_of, _steiner_point
 from .quality import badness, ratio_area
-from .queue import queue_compact, queue_pop, queue_push
+from .queue import ENTRY, queue_compact, queue_pop, queue_push
 
 
 BAD_WALK = 7            # a point location ran out of steps (a corrupt mesh)
@@ -89,6 +90,41 @@ def _push_star(pts, tv, tn, tc, vt, center, vseg, ends, v, code, area_bound, bou
 
 
 @njit(inline="always")
+def _prefetch_next(pts, tv, tn, tc, vt, code, stamp, at, qent, qhead, bucket):
+    """Ask for the memory the next pops of ``bucket`` will read, in two stages
+    (``mesh/prefetch.py``): for the entry after next, its slot's vertices, neighbours, marks,
+    its corners' coordinates and per-vertex slots (``vt`` and the fan's ``at``, which an
+    insertion rewrites), and the entry that follows it; for the next entry, whose
+    neighbours were asked for one pop ago, the slots around it that the cavity search
+    reads first. A pop is then served from the cache, stale or not."""
+    e1 = qhead[bucket]
+    if e1 < 0:
+        return
+    t1 = qent[ENTRY * e1]
+    for k in range(3):
+        u = tn[4 * t1 + k] >> 2
+        prefetch(tv, 4 * u)
+        prefetch(stamp, u)
+    e2 = qent[ENTRY * e1 + 4]
+    if e2 < 0:
+        return
+    t2 = qent[ENTRY * e2]
+    prefetch(tv, 4 * t2)
+    prefetch(tn, 4 * t2)
+    prefetch(tc, 4 * t2)
+    prefetch(code, t2)
+    prefetch(stamp, t2)
+    for i in range(1, 4):
+        x = qent[ENTRY * e2 + i]
+        prefetch(pts[:, 0], x)
+        prefetch(vt, x)
+        prefetch(at, x)
+    e3 = qent[ENTRY * e2 + 4]
+    if e3 >= 0:
+        prefetch(qent, ENTRY * e3)
+
+
+@njit(inline="always")
 def _removes(pts, tv, tn, tc, vt, code, t, w, zeros, where, px, py, keep, stamp, token,
              bfs, qa, qb, nq, incircle, budget):
     """With segments kept whole (``keep`` 1: the boundary's, 2: all): whether inserting
@@ -125,8 +161,7 @@ def refine(pts, nv, tv, tn, tc, vt, ntri, code, area_bound, qa, qb, nq, center, 
     bound, the squared size floor, the flush threshold, the snap, the most new
     vertices (``max_new``), the off-centre constant (0: circumcentres), whether to insert
     centroids instead, which subsegments stay unsplit (0: none, 1: the domain's
-    boundary, ``-Y``; 2: all, ``-YY``), and whether a triangle over its area bound takes
-    its circumcentre rather than its off-centre. The queue is ``queue.py``'s
+    boundary, ``-Y``; 2: all, ``-YY``). The queue is ``queue.py``'s
     (``qent``, ``qhead``, ``nh`` entries). Returns ``(status, nv,
     ntri, nq, nbend, nh)``: OK, NEED_ROOM (state consistent: grow and call again),
     TOO_MANY_STEINER after ``max_new`` new vertices, or an error status."""
@@ -147,7 +182,6 @@ def refine(pts, nv, tv, tn, tc, vt, ntri, code, area_bound, qa, qb, nq, center, 
     offc = params[5]
     centroid = params[6] != 0.0
     keep_boundary = np.int64(params[7])
-    large_by_centre = params[8] != 0.0
     capv = pts.shape[0]
     capt = tv.shape[0] // 4
     added = 0
@@ -197,6 +231,7 @@ def refine(pts, nv, tv, tn, tc, vt, ntri, code, area_bound, qa, qb, nq, center, 
             return TOO_MANY_STEINER, nv, ntri, nq, nbend, nh
         nh, bucket, t, a, b, c = queue_pop(qent, qhead, nh)
         rstats[R_POPPED] += 1
+        _prefetch_next(pts, tv, tn, tc, vt, code, stamp, at, qent, qhead, bucket)
         if tv[4 * t] != a or tv[4 * t + 1] != b or tv[4 * t + 2] != c or code[t] == 0:
             rstats[R_STALE] += 1
             continue
@@ -206,10 +241,7 @@ def refine(pts, nv, tv, tn, tc, vt, ntri, code, area_bound, qa, qb, nq, center, 
                    recount) < 0:
             rstats[R_STALE] += 1
             continue
-        offc_t = offc
-        if large_by_centre and ratio_area(pts, a, b, c)[1] > area_bound[code[t]]:
-            offc_t = 0.0
-        px, py = _steiner_point(pts, a, b, c, offc_t, centroid)
+        px, py = _steiner_point(pts, a, b, c, offc, centroid)
         if not (abs(px) < math.inf and abs(py) < math.inf):
             rstats[R_OUTSIDE] += 1
             continue

@@ -19,12 +19,6 @@ from .queue import grow_queue, new_queue, queue_capacity
 from .size import area_over_bound
 
 PROGRESS_CHUNK = 200_000    # new vertices per kernel call when progress is reported
-# Off-centres for triangles over their area bound too (False), or their circumcentres
-# (True). Measured at min_angle 30 (bench_refine.py): True makes the counts of circumcentres
-# at fine bounds (comb 1e-5: 73,890 against 74,453 off-centres; plate 1e-3: 25,079 against
-# 25,155), but more triangles at coarse ones (plate 1e-2: 2,575 against 2,446; comb of 4
-# slots at 1e-3: 785 against 759), so off-centres stay everywhere.
-LARGE_BY_CENTRE = False
 MIN_ROOM = 64               # vertex slots reserved for refinement before its first call
 
 
@@ -131,7 +125,7 @@ def refine_mesh(I, code, area_bound, min_angle=0.0, max_steiner=None, snap=SNAP,
     params = np.array([bound, floor2, flush, snap, 0.0, offc,
                        1.0 if insertion == "centroid" else 0.0,
                        0.0 if split_boundary and split_segments else
-                       (1.0 if split_segments else 2.0), 1.0 if LARGE_BY_CENTRE else 0.0],
+                       (1.0 if split_segments else 2.0)],
                       dtype=np.float64)
     if max_steiner is None:
         max_steiner = 10 ** 9

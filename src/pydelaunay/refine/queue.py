@@ -15,9 +15,10 @@ binary heap pays a chain of cache misses on every pop, and most pops are of stal
 The order matters for the count of triangles an area bound makes, not for correctness.
 Measured on the unit square at ``min_angle=30, max_area=1e-6`` (Triangle's ``pq30a1e-6``
 makes 1,584,879): keyed by the ratio like the skinny ones, 1,597,447 triangles; largest
-first, 1,564,380 with one bucket per doubling of the excess, 1,548,896 with two and
-1,530,438 with fifteen, but finer buckets interleave far-apart regions of the mesh and
-cost locality (15 per doubling took 1.45x as long), so one per doubling it is. Within a
+first, 1,564,169 with one bucket per doubling of the excess (this module), and in trial
+variants 1,548,896 with two and 1,530,438 with fifteen, but finer buckets interleave
+far-apart regions of the mesh and cost locality (fifteen per doubling took 1.45x the time of
+the ratio order, two 1.2x that of one), so one per doubling it is. Within a
 bucket the oldest entry goes first, which keeps consecutive insertions near each other.
 
 Each entry remembers its triangle's three vertices, so a stale one is recognised when

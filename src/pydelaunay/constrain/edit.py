@@ -138,17 +138,40 @@ def _xorshift(state):
 # predicates (one per pair, see build.incremental): a cached function whose arguments are
 # dispatchers cannot always re-save its cache index in a later process (numba pickles the
 # dispatcher types of entries it loaded and no longer holds), so none is cached on its own.
+@njit(cache=True, inline="always")
+def everywhere(owner, part, t):
+    """The ownership test of a walk that may go anywhere (see :func:`locate_within`)."""
+    return True
+
+
+@njit(cache=True, inline="always")
+def owned_by(owner, part, t):
+    """Whether slot ``t`` belongs to ``part`` (``owner[t]``): the test of a walk that must
+    stay in one thread's part of the mesh."""
+    return owner[t] == part
+
+
 @njit(_nrt=False, inline="always")
 def locate(pts, tv, tn, start, px, py, rng, orient, budget):
+    """:func:`locate_within` anywhere in the mesh."""
+    return locate_within(pts, tv, tn, start, px, py, rng, orient, budget, everywhere, tv, 0)
+
+
+@njit(_nrt=False, inline="always")
+def locate_within(pts, tv, tn, start, px, py, rng, orient, budget, owned, owner, part):
     """Exact location of ``(px, py)`` by a stochastic visibility walk from real triangle
     ``start``. Returns ``(t, zeros, where)`` as ``build.incremental._locate`` does: ``zeros
     == -1`` when ``t`` is a ghost whose hull edge has the point strictly outside, else ``t``
     is real with the point in its closure, ``zeros`` edges through it and ``where`` the
     corner opposite the one edge (1) or at the coincident vertex (2). ``zeros == -2`` when
-    ``budget`` steps did not suffice (a corrupt mesh)."""
+    ``budget`` steps did not suffice (a corrupt mesh), ``zeros == -3`` when the walk would
+    step into a slot ``t`` for which ``owned(owner, part, t)`` is false (the slot is not
+    read: another thread may be writing it)."""
     t = start
     entry = -1
     for _ in range(budget):
+        if not owned(owner, part, t):
+            return t, -3, 0
         v0 = tv[4 * t]
         v1 = tv[4 * t + 1]
         v2 = tv[4 * t + 2]

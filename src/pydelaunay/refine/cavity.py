@@ -25,10 +25,14 @@ from ..predicates import in_diametral_circle
 
 
 @njit(inline="always")
-def probe(pts, tv, tn, tc, t, px, py, stamp, token, bfs, qa, qb, nq, incircle):
+def probe(pts, tv, tn, tc, t, px, py, stamp, token, bfs, qa, qb, nq, incircle, owned, owner,
+          part):
     """The cavity of ``(px, py)`` from slot ``t`` into ``bfs`` (each member stamped with
     ``token``); queue (``qa``, ``qb``) each subsegment on its boundary whose diametral circle
-    holds the point. Returns ``(nq, encroached, cavity size)``."""
+    holds the point. Returns ``(nq, encroached, cavity size)``; ``encroached`` is -1 when a
+    member has a neighbour (across any edge: the fan would write into it) for which
+    ``owned(owner, part, slot)`` is false (``constrain.edit.locate_within``); that slot is
+    not read."""
     stamp[t] = token
     bfs[0] = t
     head = 0
@@ -39,14 +43,17 @@ def probe(pts, tv, tn, tc, t, px, py, stamp, token, bfs, qa, qb, nq, incircle):
         head += 1
         for k in range(3):
             c = 4 * s + k
+            if not owned(owner, part, tn[c] >> 2):
+                return nq, -1, tail
             a = tv[4 * s + nxt(k)]
             b = tv[4 * s + prv(k)]
             if tc[c] >= 0:
                 if in_diametral_circle(pts[a, 0], pts[a, 1], pts[b, 0], pts[b, 1], px,
                                        py) < 0.0:
-                    qa[nq] = -a - 1         # forced: split whatever its apexes say
-                    qb[nq] = b
-                    nq += 1
+                    if nq < qa.shape[0]:    # (the sequential kernel keeps room for all)
+                        qa[nq] = -a - 1     # forced: split whatever its apexes say
+                        qb[nq] = b
+                        nq += 1
                     found += 1
                 continue
             u = tn[c] >> 2

@@ -39,7 +39,7 @@ from ..build.incremental import (_incircle_any, _incircle_ordinary, _orient_any,
                                  _orient_ordinary)
 from ..constrain.conform import TOO_MANY_STEINER, _find_edge, boundary_edge, conform_any, \
     conform_ordinary
-from ..constrain.edit import NEED_ROOM, OK, legalize_around, locate, split_at
+from ..constrain.edit import NEED_ROOM, OK, everywhere, legalize_around, locate, split_at
 from ..mesh.prefetch import prefetch
 from ..mesh.topology import prv
 from .cavity import fan_insert, probe
@@ -140,7 +140,8 @@ def _removes(pts, tv, tn, tc, vt, code, t, w, zeros, where, px, py, keep, stamp,
     if zeros == 1 and tc[4 * w + where] >= 0 and \
             (keep == 2 or boundary_edge(tv, tn, 4 * w + where, code)):
         return False
-    end, _found, _ncav = probe(pts, tv, tn, tc, w, px, py, stamp, token, bfs, qa, qb, nq, incircle)
+    end, _found, _ncav = probe(pts, tv, tn, tc, w, px, py, stamp, token, bfs, qa, qb, nq, incircle,
+                               everywhere, stamp, 0)
     if stamp[t] == token:
         return True
     if keep == 1:
@@ -281,7 +282,7 @@ def refine(pts, nv, tv, tn, tc, vt, ntri, code, area_bound, qa, qb, nq, center, 
         rstats[R_TOKEN] += 1
         nq0 = nq
         nq, found, ncav = probe(pts, tv, tn, tc, w, px, py, stamp, rstats[R_TOKEN], bfs, qa, qb,
-                           nq, incircle)
+                                nq, incircle, everywhere, stamp, 0)
         if found > 0 and keep_boundary != 0:
             # Triangle's -Y: the domain's boundary is never split (-YY: no segment is),
             # and a centre that encroaches only kept subsegments goes in all the same

@@ -151,3 +151,32 @@ def queue_compact(tv, qent, qhead, nh):
             e = nxt_
         qhead[NBUCKETS + bucket] = prev
     return nh
+
+
+@njit(cache=True)
+def queue_transfer(src_ent, src_head, dst_ent, dst_head, nh, owner, part, tlo, tshift, vlo,
+                   vshift):
+    """Append the entries of queue (``src_ent``, ``src_head``) to (``dst_ent``,
+    ``dst_head``, ``nh`` entries), bucket by bucket, each in its order: with ``part >= 0``
+    those whose slot ``t`` has ``owner[t] == part``; else all, slots from ``tlo`` moved down
+    by ``tshift`` and vertices from ``vlo`` by ``vshift``. Returns the new count, -1 when
+    the destination ran out of room."""
+    cap = dst_ent.shape[0] // ENTRY
+    for bucket in range(src_head[TOP] + 1):
+        e = src_head[bucket]
+        while e >= 0:
+            t = src_ent[ENTRY * e]
+            if part < 0 or owner[t] == part:
+                if nh >= cap:
+                    return -1
+                a = src_ent[ENTRY * e + 1]
+                b = src_ent[ENTRY * e + 2]
+                c = src_ent[ENTRY * e + 3]
+                if part < 0:
+                    t = t - tshift if t >= tlo else t
+                    a = a - vshift if a >= vlo else a
+                    b = b - vshift if b >= vlo else b
+                    c = c - vshift if c >= vlo else c
+                nh = queue_push(dst_ent, dst_head, nh, bucket, t, a, b, c)
+            e = src_ent[ENTRY * e + 4]
+    return nh

@@ -9,12 +9,14 @@ import math
 
 import numpy as np
 
-from ..constrain.cdt import SNAP, _grow
+from ..constrain.cdt import SNAP, _grow, _workers
 from ..constrain.conform import STAT_NAMES as CONFORM_STATS
 from ..constrain.conform import STACK_FULL, TOO_MANY_STEINER, grow_split_arrays, record_splits
 from ..constrain.edit import NEED_ROOM, OK
+from . import parts
 from .kernel import (R_BLOCKED, R_COINCIDENT, R_OUTSIDE, R_QUEUE, RESERVE, RSTATS_SIZE,
-                     STAT_NAMES, _initial_queue, count_bad, refine_any, refine_ordinary)
+                     SPLITS_PER_CALL, STAT_NAMES, _initial_queue, count_bad, refine_any,
+                     refine_ordinary)
 from .queue import grow_queue, new_queue, queue_capacity
 from .size import area_over_bound
 
@@ -77,14 +79,21 @@ def refine_mesh(I, code, area_bound, min_angle=0.0, max_steiner=None, snap=SNAP,
     capv = pts.shape[0]
     # at least MIN_ROOM new vertices: a small job (no area bound) is then done in one
     # kernel call, not one that asks for room and a second after the arrays grew
-    want = nv + max(_expected_new_vertices(pts, tv, ntri, code, area_bound, max_steiner),
-                    MIN_ROOM)
+    expected = max(_expected_new_vertices(pts, tv, ntri, code, area_bound, max_steiner),
+                   MIN_ROOM)
+    # a large job is refined in two parts after a coarse start (``parts.py``): each part
+    # has its own range of rows, with a margin
+    coarse = int(parts.COARSE_SHARE * expected) if (
+        I.ordinary and max_steiner is None and split_boundary
+        and split_segments and expected >= parts.PARTS_MIN) else 0
+    want = nv + (parts.rows_needed(expected) if coarse else expected)
     if want > capv:
         # room for the whole refinement at once (growing in steps of 1.5 copies every
         # array a dozen times on a large job)
         capv = want
         pts, vt = _grow(pts, capv), _grow(vt, capv)
-        tv, tn, tc = _grow(tv, 8 * capv), _grow(tn, 8 * capv), _grow(tc, 8 * capv, -1)
+        tv, tn, tc = _grow(tv, 8 * capv + 64), _grow(tn, 8 * capv + 64), \
+            _grow(tc, 8 * capv + 64, -1)
     center = np.zeros(capv, dtype=np.bool_)
     center[:nv] = degree[:nv] >= 2
     if getattr(I, "refine_center", None) is not None:
@@ -131,6 +140,8 @@ def refine_mesh(I, code, area_bound, min_angle=0.0, max_steiner=None, snap=SNAP,
         max_steiner = 10 ** 9
     nv0 = nv
     stopped = False
+    parts_deferred = -1         # (-1: refined in one part)
+    coarse_tries = 0
     while True:
         # stamps, the cavity's queue, the fan's per-vertex slots, the flip stack (the stamps
         # survive between calls)
@@ -138,10 +149,39 @@ def refine_mesh(I, code, area_bound, min_angle=0.0, max_steiner=None, snap=SNAP,
         scratch[:capt] = stamp
         left_new = max_steiner - (nv - nv0)
         params[4] = float(left_new if progress is None else min(left_new, PROGRESS_CHUNK))
+        if coarse:
+            params[4] = float(coarse)
         status, nv, ntri, nq, nbend, nh = kernel(
             pts, nv, tv, tn, tc, vt, ntri, code, area_bound, qa, qb, nq, center, vseg, ends,
             bend_v, bend_s, nbend, cstats, rstats, qent, qhead, nh, scratch, rng, params)
         stamp = scratch[:capt].copy()
+        if coarse:
+            coarse = 0
+            if status == TOO_MANY_STEINER and nq > 0 and coarse_tries < 8:
+                # the budget ran out among subsegment splits: a few more vertices, so
+                # that the parts start with none pending
+                coarse = 8 * SPLITS_PER_CALL
+                coarse_tries += 1
+                continue
+            if status == TOO_MANY_STEINER and nq == 0:
+                s = parts.in_parts(
+                    dict(pts=pts, tv=tv, tn=tn, tc=tc, vt=vt, code=code, center=center,
+                         vseg=vseg, stamp=stamp, ends=ends, area_bound=area_bound,
+                         params=params, rstats=rstats, qent=qent, qhead=qhead, nv=nv,
+                         ntri=ntri, nh=nh, expected=expected - (nv - nv0)),
+                    _workers(None))
+                pts, tv, tn, tc, vt, code, center, vseg, stamp, qent, qhead = (
+                    s[k] for k in ("pts", "tv", "tn", "tc", "vt", "code", "center", "vseg",
+                                   "stamp", "qent", "qhead"))
+                nv, ntri, nh = s["nv"], s["ntri"], s["nh"]
+                capv, capt = pts.shape[0], tv.shape[0] // 4
+                if nq + 2 * capv + 64 > qa.shape[0]:
+                    qa, qb = _grow(qa, nq + 2 * capv + 64), _grow(qb, nq + 2 * capv + 64)
+                parts_deferred = s["deferred"]
+                if progress is not None:
+                    progress(nv - nv0, want - nv0)
+            if status == TOO_MANY_STEINER:
+                continue
         if status == OK and qstats[2] > 0:
             # entries were dropped from a full queue: grow it and queue every bad triangle
             qstats[2] = 0
@@ -182,6 +222,7 @@ def refine_mesh(I, code, area_bound, min_angle=0.0, max_steiner=None, snap=SNAP,
     stats = {name: int(v) for name, v in zip(CONFORM_STATS, cstats)}
     stats.update({name: int(v) for name, v in zip(STAT_NAMES, rstats)
                   if name != "refine_token"})
+    stats["refine_parts_deferred"] = int(parts_deferred)
     stats["refine_small_input_angles"] = int(qstats[0])
     stats["refine_below_floor"] = int(qstats[1])
     left = np.empty(ntri, dtype=np.int64)

@@ -161,7 +161,7 @@ def triangulate(pts, seed=SEED, order="brio", log=None):
     # one node per triangle created (at most 9n + 1 in expectation, book section 9.4) and
     # two helpers per split (about 11n in all), plus the kernel's margin for one insertion
     # (2n + 8), so that growth is the exception; untouched pages cost nothing
-    links = np.empty((NODES_PER_POINT * n + 2 * n + 64, 4), dtype=np.int32)
+    links = np.empty(4 * (NODES_PER_POINT * n + 2 * n + 64), dtype=np.int32)
     window = 1 if log is not None else dag_kernel.WINDOW
     at = np.empty(window, dtype=np.int32)
     work = np.empty(window, dtype=np.int32)
@@ -178,9 +178,11 @@ def triangulate(pts, seed=SEED, order="brio", log=None):
     else:
         def build(*args):
             return dag_kernel.build_traced(*args, log)
-    while build(spts, tv, tn, state, links, at, work, stack, stats, dup_of) == NEED_SPACE:
+    # the descent reads the rows through a flat view (no stride arithmetic per step)
+    xy = spts.reshape(-1)
+    while build(spts, xy, tv, tn, state, links, at, work, stack, stats, dup_of) == NEED_SPACE:
         used = int(state[ST_NODES])
-        links = np.concatenate([links[:used], np.empty((used, 4), dtype=np.int32)])
+        links = np.concatenate([links[:4 * used], np.empty(4 * used, dtype=np.int32)])
     assert state[ST_NEXT] == n
     del links, stack
     if log is not None:

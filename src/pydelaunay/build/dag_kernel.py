@@ -26,6 +26,7 @@ its own descent from where it stopped when its turn to be inserted comes. Every 
 makes exactly the tests of a descent from the root at its insertion (the same nodes
 visited, predicates and counters): only their order in time changes.
 """
+import numpy as np
 from numba import njit
 
 from ..mesh.topology import flip, nxt, prv, split_edge, split_triangle
@@ -49,8 +50,8 @@ ST_NEXT, ST_SLOTS, ST_NODES, ST_BATCH, ST_BATCH_END = range(5)
 @njit(cache=True, inline="always")
 def _leaf(links, tv, nn, t):
     """Append a leaf for the live triangle in slot ``t``; returns the node count."""
-    links[nn, 0] = -1
-    links[nn, 2] = t
+    links[4 * nn] = -1
+    links[4 * nn + 2] = t
     tv[4 * t + 3] = nn
     return nn + 1
 
@@ -58,65 +59,77 @@ def _leaf(links, tv, nn, t):
 @njit(cache=True, inline="always")
 def _test(links, v, c0, c1, a, b):
     """Make ``v`` the test "orient(a, b, q) >= 0 ? c0 : c1"."""
-    links[v, 0] = c0
-    links[v, 1] = c1
-    links[v, 2] = a
-    links[v, 3] = b
+    links[4 * v] = c0
+    links[4 * v + 1] = c1
+    links[4 * v + 2] = a
+    links[4 * v + 3] = b
 
 
 @njit(cache=True, inline="always")
-def _step(pts, links, v, qx, qy, orient):
-    """The test of internal node ``v`` for the point (qx, qy). Returns the child, 1 when
-    the child is a triangle (0 for the helper of a split) and how the sign was decided (0
-    by the filter, 1 by the exact path, 2 by a symbolic rule)."""
-    c0 = links[v, 0]
-    c1 = links[v, 1]
+def _u(i):
+    """``i`` as an unsigned index, for the descent's loads: numba then skips the wraparound
+    of negative indices (a shift, a mask and a live array length per load, which the
+    registers of the loop cannot spare). Precondition (unchecked): 0 <= i < len."""
+    return np.uint64(i)
+
+
+@njit(cache=True, inline="always")
+def _step(xy, links, v, qx, qy, orient):
+    """The test of internal node ``v`` for the point (qx, qy) (``xy``: the rows, flat).
+    Returns the child, 1 when the child is a triangle (0 for the helper of a split) and how
+    the sign was decided (0 by the filter, 1 by the exact path, 2 by a symbolic rule)."""
+    c0 = links[_u(4 * v)]
+    c1 = links[_u(4 * v + 1)]
     counted = 1
     if c1 < 0:
         c1 = -2 - c1
         counted = 0      # a split node: its helper counts the triangle
-    a = links[v, 2]
-    b = links[v, 3]
+    a = links[_u(4 * v + 2)]
+    b = links[_u(4 * v + 3)]
     if a >= 0 and b >= 0:
-        o, how = orient(pts[a, 0], pts[a, 1], pts[b, 0], pts[b, 1], qx, qy)
+        o, how = orient(xy[_u(2 * a)], xy[_u(2 * a + 1)], xy[_u(2 * b)], xy[_u(2 * b + 1)],
+                        qx, qy)
     else:
-        o, how = _orient_line(a, b, pts[max(a, 0), 0], pts[max(a, 0), 1],
-                              pts[max(b, 0), 0], pts[max(b, 0), 1], qx, qy, orient)
+        ra = 2 * max(a, 0)
+        rb = 2 * max(b, 0)
+        o, how = _orient_line(a, b, xy[_u(ra)], xy[_u(ra + 1)], xy[_u(rb)], xy[_u(rb + 1)],
+                              qx, qy, orient)
     return (c0 if o >= 0.0 else c1), counted, how
 
 
 @njit(cache=True, inline="always")
-def _descend(pts, links, at, base, lo, hi, work, stats, orient, log=None):
+def _descend(xy, links, at, base, lo, hi, work, stats, orient, log=None):
     """Advance the descents of rows lo .. hi-1, from their nodes ``at[row - base]`` to the
-    current leaves, one step of each in turn (``work``: scratch of hi - lo rows)."""
+    current leaves, one step of each in turn (``work``: scratch of hi - lo entries)."""
     m = 0
     for i in range(lo, hi):
-        if links[at[i - base], 0] >= 0:
-            work[m] = i
+        if links[4 * at[i - base]] >= 0:
+            work[m] = i - base
             m += 1
-    visited = 0
-    tests = 0
+    steps = 0
+    splits = 0
     exact = 0
     symbolic = 0
     while m > 0:
+        steps += m
         k = 0
         for j in range(m):
-            i = work[j]
-            v = at[i - base]
-            event(log, K_DAG_TEST, i, links[v, 2], links[v, 3], v)
-            w, counted, how = _step(pts, links, v, pts[i, 0], pts[i, 1], orient)
-            at[i - base] = w
+            r = work[_u(j)]
+            v = at[_u(r)]
+            i = base + r
+            event(log, K_DAG_TEST, i, links[4 * v + 2], links[4 * v + 3], v)
+            w, counted, how = _step(xy, links, v, xy[_u(2 * i)], xy[_u(2 * i + 1)], orient)
+            at[_u(r)] = w
             # how: 0 filter, 1 exact, 2 symbolic (arithmetic: the kinds interleave)
-            visited += counted
+            splits += 1 - counted
             symbolic += how >> 1
-            tests += 1 - (how >> 1)
             exact += how & 1
-            if links[w, 0] >= 0:
-                work[k] = i
+            if links[_u(4 * w)] >= 0:
+                work[_u(k)] = r
                 k += 1
         m = k
-    stats[S_VISITED] += visited
-    stats[S_ORIENT] += tests
+    stats[S_VISITED] += steps - splits
+    stats[S_ORIENT] += steps - symbolic
     stats[S_ORIENT_EXACT] += exact
     stats[S_SYMBOLIC] += symbolic
 
@@ -127,7 +140,7 @@ def _insert(pts, tv, tn, ntri, links, nn, leaf, p, stack, stats, dup_of, orient,
     """Insert real point p, located in the live triangle of ``leaf`` (Insert of the book,
     with LegalizeEdge as a loop over a stack of corners opposite p). Returns the new slot
     and node counts. ``log``: see ``tracelog``."""
-    t = links[leaf, 2]
+    t = links[4 * leaf + 2]
     event(log, K_LOCATE, p, NONE, NONE, leaf)
     slot(log, TOUCHED, tv, t)
     zeros = 0
@@ -235,7 +248,7 @@ def _insert(pts, tv, tn, ntri, links, nn, leaf, p, stack, stats, dup_of, orient,
 
 
 @njit(cache=True, inline="always")
-def _build(pts, tv, tn, state, links, at, work, stack, stats, dup_of, orient, incircle,
+def _build(pts, xy, tv, tn, state, links, at, work, stack, stats, dup_of, orient, incircle,
            log=None):
     """Insert rows ``state[ST_NEXT]`` .. n-1 (``state``: see ST_*; ``at`` and ``work``:
     ``work.shape[0]`` rows, the window of the batched descent). Returns OK, or NEED_SPACE
@@ -247,7 +260,7 @@ def _build(pts, tv, tn, state, links, at, work, stack, stats, dup_of, orient, in
     nn = state[ST_NODES]
     base = state[ST_BATCH]
     end = state[ST_BATCH_END]
-    cap = links.shape[0]
+    cap = links.shape[0] >> 2
     while p < n:
         # an insertion makes at most 5 nodes plus 2 per flip, and flips fewer times than
         # the degree of the new vertex (at most the vertices so far plus the 3 symbolic)
@@ -264,7 +277,7 @@ def _build(pts, tv, tn, state, links, at, work, stack, stats, dup_of, orient, in
             stats[S_VISITED] += end - base      # the root of each
         # (otherwise insertions since this batch started may have replaced p's leaf: go
         # on down from it; one call site, since every inlined copy costs compile time)
-        _descend(pts, links, at, base, p, hi, work, stats, orient, log)
+        _descend(xy, links, at, base, p, hi, work, stats, orient, log)
         ntri, nn = _insert(pts, tv, tn, ntri, links, nn, at[p - base], p, stack, stats,
                            dup_of, orient, incircle, log)
         p += 1
@@ -278,25 +291,25 @@ def _build(pts, tv, tn, state, links, at, work, stack, stats, dup_of, orient, in
 
 # one entry point per pair of predicate helpers, as in incremental.py
 @njit(cache=True, _nrt=False)
-def build_ordinary(pts, tv, tn, state, links, at, work, stack, stats, dup_of):
+def build_ordinary(pts, xy, tv, tn, state, links, at, work, stack, stats, dup_of):
     """``_build`` with the "ordinary" predicates (``incremental.points_are_ordinary``)."""
-    return _build(pts, tv, tn, state, links, at, work, stack, stats, dup_of,
+    return _build(pts, xy, tv, tn, state, links, at, work, stack, stats, dup_of,
                   _orient_ordinary, _incircle_ordinary)
 
 
 @njit(cache=True, _nrt=False)
-def build_any(pts, tv, tn, state, links, at, work, stack, stats, dup_of):
+def build_any(pts, xy, tv, tn, state, links, at, work, stack, stats, dup_of):
     """``_build`` with the complete predicates (any finite input)."""
-    return _build(pts, tv, tn, state, links, at, work, stack, stats, dup_of,
+    return _build(pts, xy, tv, tn, state, links, at, work, stack, stats, dup_of,
                   _orient_any, _incircle_any)
 
 
 @njit(cache=True)
-def build_traced(pts, tv, tn, state, links, at, work, stack, stats, dup_of, log):
+def build_traced(pts, xy, tv, tn, state, links, at, work, stack, stats, dup_of, log):
     """``build_any`` filling the event ``log`` (see ``incremental.triangulate_traced``);
     the first call (``state[ST_NEXT] == 0``) logs the bounding triangle and its ghosts.
     Give it a window of one row, so that each point's events stay together."""
     if state[ST_NEXT] == 0:
         log_start(log, tv, state[ST_SLOTS])
-    return _build(pts, tv, tn, state, links, at, work, stack, stats, dup_of,
+    return _build(pts, xy, tv, tn, state, links, at, work, stack, stats, dup_of,
                   orient_call, incircle_call, log)

@@ -28,6 +28,14 @@ hull edge ``x -> y`` (stored as ghost ``(x, y, GHOST)``) is seen from ``p`` when
 ``orient2d(x, y, p) > 0``; a point on that line sees it only strictly between ``x`` and ``y``
 (its lifted point is then below the facet's lower neighbour, which it sees too, and the
 vertical facet must go), never beyond an end, so collinear hull points stay vertices.
+
+Speed (issue 3). The hand-over dominates (about 42 points handed over per inserted point at
+a million uniform points, 1.2 tests each): its tests share the new point, so each new facet
+gets its incircle coefficients once and a test is a filtered dot product (``_planes``); the
+walk along a deleted facet's list is fused with the tests, reading the next link before the
+point is pushed on its new list, so that the walk's cache misses overlap the tests; the
+counters are kept in locals. None of this changes which facet a point goes to, so the slots,
+hence the arrays, are those of the plain loop.
 """
 import numpy as np
 from numba import njit
@@ -37,7 +45,8 @@ from .flip import ghost_edge, public_arrays, sorted_distinct
 from .incremental import (OK, _first_triangle, _incircle_any,
                           _incircle_ordinary, _orient_any, _orient_ordinary, incircle_call,
                           orient_call, points_are_ordinary)
-from .tracelog import ADDED, K_FACET, NONE, REMOVED, event, relabel, slot, slots
+from .tracelog import (ADDED, K_FACET, NONE, REMOVED, _log_helper, event, relabel, slot,
+                       slots)
 from .tracelog import start as log_start
 from .order import gather_rows, insertion_order
 
@@ -87,11 +96,101 @@ def _count(stats, kind, exact):
         stats[S_ORIENT_EXACT] += exact
 
 
+# The hand-over tests a conflict point q against the new facets (a, b, p), which share p:
+# with p as the reference point, incircle(a, b, p, q) = -det, det = cdx N1 + cdy N2 +
+# clift N3 (cd = q - p, clift = |cd|^2), whose coefficients N depend on the facet only
+# (Shewchuk's incircle(a, b, q, p), its six products grouped by the factor of q). Computed
+# once per facet, they leave a dot product per test. Error bound: each monomial of the exact
+# determinant (such as cdx bdx^2 ady) meets at most 11 roundings on its way into det (4
+# differences: cdx, bdx twice, ady; 2 in the lift; 1 in blift ady; 1 in N1's difference; 1
+# in cdx N1; 2 in the sum), so |det - exact| <= gamma_11 P, P the sum of the monomials'
+# magnitudes, which the same evaluation on magnitudes (the bound's permanent) underestimates
+# by at most (1 - eps)^11; 12 eps covers both and the rounding of the bound. Where the filter
+# cannot tell, the full predicate decides, so the results are the predicate's. The range
+# argument of ``incircle_filtered_unguarded`` holds for the same products (nonzero terms
+# >= 2^-1012, overflow makes the bound inf or NaN, which decides nothing), so the filter
+# serves the ordinary points only; ``hull_any`` and the trace keep the full predicate
+# (``_no_planes``).
+PLANE_ERRBOUND = 12.0 * 2.0 ** -53
+
+
 @njit(cache=True, inline="always")
-def _insert(pts, tv, tn, ntri, p, work, stats, orient, incircle, log=None):
+def _planes(pts, bd_a, bd_b, nb, px, py, plane):
+    """The coefficients of new facet ``j`` = ``(bd_a[j], bd_b[j], p)`` in ``plane[6j:6j+6]``:
+    N1, N2, N3 and their permanents; a NaN permanent for a vertical facet (no plane)."""
+    for j in range(nb):
+        a = bd_a[j]
+        b = bd_b[j]
+        o = 6 * j
+        if a == GHOST or b == GHOST:
+            plane[o + 5] = np.nan
+            continue
+        adx = pts[a, 0] - px
+        ady = pts[a, 1] - py
+        bdx = pts[b, 0] - px
+        bdy = pts[b, 1] - py
+        alift = adx * adx + ady * ady
+        blift = bdx * bdx + bdy * bdy
+        u = blift * ady
+        v = alift * bdy
+        plane[o] = u - v
+        plane[o + 3] = abs(u) + abs(v)
+        u = alift * bdx
+        v = blift * adx
+        plane[o + 1] = u - v
+        plane[o + 4] = abs(u) + abs(v)
+        u = adx * bdy
+        v = bdx * ady
+        plane[o + 2] = u - v
+        plane[o + 5] = abs(u) + abs(v)
+
+
+@njit(cache=True, inline="always")
+def _plane_sees(plane, j, cdx, cdy, clift):
+    """1 if ``q`` (``cd`` = q - p) sees new facet ``j`` by the filter, 0 if it does not, -1
+    if the filter cannot tell (or ``j`` is vertical)."""
+    o = 6 * j
+    det = cdx * plane[o] + cdy * plane[o + 1] + clift * plane[o + 2]
+    bound = PLANE_ERRBOUND * (abs(cdx) * plane[o + 3] + abs(cdy) * plane[o + 4]
+                              + clift * plane[o + 5])
+    if -det > bound:
+        return 1
+    if det > bound:
+        return 0
+    return -1
+
+
+@njit(cache=True, inline="always")
+def _no_planes(pts, bd_a, bd_b, nb, px, py, plane):
+    """``_planes`` for the kernels without the filter: nothing to compute."""
+    return
+
+
+@njit(cache=True, inline="always")
+def _never_sure(plane, j, cdx, cdy, clift):
+    """``_plane_sees`` for the kernels without the filter."""
+    return -1
+
+
+@_log_helper
+def facet_event(log, p, head, nextp, cavity, nc):
+    """The trace's header of the insertion of ``p``: the points the ``nc`` visible facets
+    ``cavity`` hand over (their lists, but ``p``)."""
+    nm = -1
+    for i in range(nc):
+        q = head[cavity[i]]
+        while q >= 0:
+            nm += 1
+            q = nextp[q]
+    event(log, K_FACET, p, NONE, NONE, nm)
+
+
+@njit(cache=True, inline="always")
+def _insert(pts, tv, tn, ntri, p, work, stats, orient, incircle, prepare, filtered,
+            log=None):
     """Add point ``p`` (in the list of a facet it sees) to the hull. Returns the new slot
     count, or NO_NEW_FACET."""
-    head, nextp, home, mark, cavity, bd_a, bd_b, bd_out, moving, start_at = work
+    head, nextp, home, mark, cavity, bd_a, bd_b, bd_out, moving, start_at, plane = work
     px = pts[p, 0]
     py = pts[p, 1]
     inside = 2 * p           # mark stamps of this insertion: visible, tested and not visible
@@ -123,18 +222,11 @@ def _insert(pts, tv, tn, ntri, p, work, stats, orient, incircle, log=None):
                 bd_b[nb] = tv[4 * f + (2 if k == 0 else (0 if k == 1 else 1))]
                 bd_out[nb] = tn[4 * f + k]
                 nb += 1
-    # take the conflict points of the visible facets out of their lists
-    nm = 0
+    # the conflict lists of the visible facets (their slots are about to be reused)
     for i in range(nc):
-        f = cavity[i]
-        q = head[f]
-        while q >= 0:
-            if q != p:
-                moving[nm] = q
-                nm += 1
-            q = nextp[q]
+        moving[i] = head[cavity[i]]
     home[p] = -1
-    event(log, K_FACET, p, NONE, NONE, nm)
+    facet_event(log, p, head, nextp, cavity, nc)
     slots(log, REMOVED, tv, cavity, nc)
     # the cone from p over the horizon: nb = nc + 2 new facets (a, b, p), p at corner 2
     ghost_start = -1
@@ -165,42 +257,71 @@ def _insert(pts, tv, tn, ntri, p, work, stats, orient, incircle, log=None):
         slot(log, ADDED, tv, n_)
     stats[S_CREATED] += nb
     stats[S_DESTROYED] += nc
+    prepare(pts, bd_a, bd_b, nb, px, py, plane)
     # hand each conflict point to a new facet it sees; consecutive points of a list are
-    # close, so start from the facet the previous one went to
+    # close, so start from the facet the previous one went to. The next point of a list is
+    # read before the point is pushed on its new list (it is the same link), so the walk
+    # along a list overlaps the tests.
     last = 0
-    updates = 0
-    for i in range(nm):
+    nm = 0
+    tests = 0
+    orients = 0              # the tests the filter leaves to the predicates, by kind
+    exacts_in = 0
+    exacts_or = 0
+    for i in range(nc):
         q = moving[i]
-        qx = pts[q, 0]
-        qy = pts[q, 1]
-        found = -1
-        for s in range(nb):
-            j = last + s
-            if j >= nb:
-                j -= nb
-            n_ = cavity[j] if j < nc else ntri + (j - nc)
-            seen, kind, ex = _sees(pts, tv, n_, qx, qy, orient, incircle)
-            _count(stats, kind, ex)
-            stats[S_TESTS] += 1
-            if seen:
-                found = n_
-                last = j
-                break
-        if found < 0:
-            return NO_NEW_FACET
-        home[q] = found
-        nextp[q] = head[found]
-        head[found] = q
-        updates += 1
-    stats[S_UPDATES] += updates
+        while q >= 0:
+            q_next = nextp[q]
+            if q == p:
+                q = q_next
+                continue
+            qx = pts[q, 0]
+            qy = pts[q, 1]
+            cdx = qx - px
+            cdy = qy - py
+            clift = cdx * cdx + cdy * cdy
+            found = -1
+            for s in range(nb):
+                j = last + s
+                if j >= nb:
+                    j -= nb
+                tests += 1
+                sure = filtered(plane, j, cdx, cdy, clift)
+                if sure < 0:
+                    n_ = cavity[j] if j < nc else ntri + (j - nc)
+                    seen, kind, ex = _sees(pts, tv, n_, qx, qy, orient, incircle)
+                    if kind:
+                        exacts_in += ex
+                    else:
+                        orients += 1
+                        exacts_or += ex
+                    sure = 1 if seen else 0
+                if sure == 1:
+                    found = j
+                    break
+            if found < 0:
+                return NO_NEW_FACET
+            last = found
+            f = cavity[found] if found < nc else ntri + (found - nc)
+            home[q] = f
+            nextp[q] = head[f]
+            head[f] = q
+            nm += 1
+            q = q_next
+    stats[S_TESTS] += tests
+    stats[S_INCIRCLE] += tests - orients
+    stats[S_INCIRCLE_EXACT] += exacts_in
+    stats[S_ORIENT] += orients
+    stats[S_ORIENT_EXACT] += exacts_or
+    stats[S_UPDATES] += nm
     return ntri + 2
 
 
 @njit(cache=True, inline="always")
-def _hull(pts, tv, tn, work, stats, orient, incircle, log=None):
+def _hull(pts, tv, tn, work, stats, orient, incircle, prepare, filtered, log=None):
     """The lower hull of the lifted ``pts`` (distinct, in insertion order), closed by
     vertical facets. Returns ``(status, ntri)``."""
-    head, nextp, home, mark, cavity, bd_a, bd_b, bd_out, moving, start_at = work
+    head, nextp, home = work[:3]
     n = pts.shape[0]
     status, a, b, c = _first_triangle(pts, stats, orient)
     if status != OK:
@@ -228,7 +349,8 @@ def _hull(pts, tv, tn, work, stats, orient, incircle, log=None):
     for p in range(n):
         if p == a or p == b or p == c:
             continue
-        ntri = _insert(pts, tv, tn, ntri, p, work, stats, orient, incircle, log)
+        ntri = _insert(pts, tv, tn, ntri, p, work, stats, orient, incircle, prepare, filtered,
+                       log)
         if ntri < 0:
             return NO_NEW_FACET, 0
     return OK, ntri
@@ -240,19 +362,22 @@ def hull_ordinary(pts, tv, tn, work, stats):
     """Fill ``tv``/``tn`` with the ghost-closed lower hull of the lifted ``pts`` (distinct);
     ``work`` holds the scratch arrays of ``triangulate``. Returns ``(status, ntri)``.
     Precondition: ``points_are_ordinary(pts)``."""
-    return _hull(pts, tv, tn, work, stats, _orient_ordinary, _incircle_ordinary)
+    return _hull(pts, tv, tn, work, stats, _orient_ordinary, _incircle_ordinary, _planes,
+                 _plane_sees)
 
 
 @njit(cache=True, _nrt=False)
 def hull_any(pts, tv, tn, work, stats):
     """``hull_ordinary`` for any finite input (guarded filters, big integers)."""
-    return _hull(pts, tv, tn, work, stats, _orient_any, _incircle_any)
+    return _hull(pts, tv, tn, work, stats, _orient_any, _incircle_any, _no_planes,
+                 _never_sure)
 
 
 @njit(cache=True)
 def hull_traced(pts, tv, tn, work, stats, log):
     """``hull_any`` filling the event ``log`` (see ``incremental.triangulate_traced``)."""
-    return _hull(pts, tv, tn, work, stats, orient_call, incircle_call, log)
+    return _hull(pts, tv, tn, work, stats, orient_call, incircle_call, _no_planes,
+                 _never_sure, log)
 
 
 def lower_hull(spts, log=None):
@@ -265,10 +390,11 @@ def lower_hull(spts, log=None):
     tv = np.empty(4 * cap, dtype=np.int32)
     tn = np.empty(4 * cap, dtype=np.int32)
     i32 = np.int32
-    # head, nextp, home, mark, cavity, bd_a, bd_b, bd_out, moving, start_at (see _insert)
+    # head, nextp, home, mark, cavity, bd_a, bd_b, bd_out, moving, start_at, plane (see
+    # _insert; plane: 6 coefficients per new facet, its pages touched as used)
     work = (np.empty(cap, i32), np.empty(m, i32), np.empty(m, i32), np.full(cap, -1, i32),
             np.empty(cap, i32), np.empty(cap, i32), np.empty(cap, i32), np.empty(cap, i32),
-            np.empty(m, i32), np.empty(m, i32))
+            np.empty(cap, i32), np.empty(m, i32), np.empty(6 * cap, np.float64))
     counters = np.zeros(len(STAT_NAMES), dtype=np.int64)
     build = hull_ordinary if points_are_ordinary(spts) else hull_any
     if log is None:

@@ -135,3 +135,15 @@ def test_close_gap_renumbers_every_reference():
     assert code[1] == 3
     assert list(pts[3]) == [9.0, 9.5] and vseg[3] == 4
     assert vt[3] == 6
+
+
+def test_workers_keyword(small_parts):
+    kw = dict(min_angle=30, max_area=2e-4)
+    one = pd.triangulate(SQUARE, RING, workers=1, **kw)
+    two = pd.triangulate(SQUARE, RING, workers=2, **kw)
+    assert one.stats["refine_parts_deferred"] >= 0
+    _same(one, two)
+    assert cdt.CALL_WORKERS.get() is None           # reset after the call
+    for bad in (0, -1, 1.5, "2", True):
+        with pytest.raises(ValueError, match="workers"):
+            pd.triangulate(SQUARE, RING, workers=bad)

@@ -8,6 +8,7 @@ Chew, *Constrained Delaunay triangulations* (1989): the constrained Delaunay tri
 of a planar straight-line graph contains every segment and is otherwise as Delaunay as the
 segments allow (every unconstrained edge is locally Delaunay).
 """
+import contextvars
 import os
 from dataclasses import dataclass, field
 
@@ -94,8 +95,15 @@ def _work_items(segments, order, dup_of, wa, wb, ws):
         ws[q] = s
 
 
+# the ``workers`` of the ``triangulate`` call under way (None: not given)
+CALL_WORKERS = contextvars.ContextVar("pydelaunay_workers", default=None)
+
+
 def _workers(workers):
-    """``workers``, else ``WORKERS``, else the number of cores."""
+    """``workers``, else the ``triangulate`` call's, else ``WORKERS``, else the number of
+    cores."""
+    if workers is None:
+        workers = CALL_WORKERS.get()
     if workers is None:
         workers = WORKERS if WORKERS is not None else (os.cpu_count() or 1)
     return workers

@@ -1,11 +1,12 @@
 """Constrained Delaunay triangulation of planar straight-line graphs: :func:`triangulate`
 validates the input, runs ``constrain/`` and returns a :class:`Mesh`."""
+import functools
 import warnings
 
 import numpy as np
 
 from ..build.incremental import ALL_COLLINEAR, OK, SINGLE_POINT
-from ..constrain.cdt import SNAP, insert, triangulate_vertices
+from ..constrain.cdt import CALL_WORKERS, SNAP, insert, triangulate_vertices
 from ..constrain.conform import make_conforming
 from .attributes import Snapshot
 from .conformity import stay_conforming
@@ -14,7 +15,7 @@ from .mesh_assemble import _assemble
 from .mesh_check import _MeshChecks
 from .mesh_input import (_check_refinable_extent, _float_table, _int_table, _segments,
                          _with_hull_segments)
-from .points import Triangulation, as_points
+from .points import Triangulation, _workers, as_points
 from .refinement import refine_domain, refinement_args
 
 __all__ = ["Mesh", "triangulate", "DomainWarning"]
@@ -148,6 +149,20 @@ class Mesh(_MeshChecks, Triangulation):
                 f"{self.segments.shape[0]} subsegments>")
 
 
+def _with_workers(f):
+    """``f`` with a keyword ``workers`` (validated as ``delaunay``'s) that sets the threads
+    of every step of the call (``constrain.cdt.CALL_WORKERS``)."""
+    @functools.wraps(f)
+    def run(*args, workers=None, **kwargs):
+        token = CALL_WORKERS.set(None if workers is None else _workers(workers))
+        try:
+            return f(*args, **kwargs)
+        finally:
+            CALL_WORKERS.reset(token)
+    return run
+
+
+@_with_workers
 def triangulate(vertices, segments=None, holes=None, regions=None, *, convex_hull=False,
                 conforming=False, fill=None, vertex_markers=None, segment_markers=None,
                 vertex_attributes=None, boundary_count=None, snap=SNAP, min_angle=None,
@@ -277,6 +292,14 @@ def triangulate(vertices, segments=None, holes=None, regions=None, *, convex_hul
         Refinement calls ``progress({"vertices": added, "round": r, "expected": e})``
         every 200,000 new vertices and after each size-field round (``e``: the vertices the
         area bounds are expected to add; the CLI draws its progress bar from it).
+    workers : int, optional
+        Threads: None (the default) all cores, 1 one thread. With more than one, the
+        vertices' triangulation (from 50,000 vertices), a large refinement
+        (``refine/parts.py``: two parts of the mesh at once) and the output arrays (from
+        200,000 slots) run on two threads. The refinement and the output give the same
+        result on one thread or two; the vertices' build on two threads numbers the
+        triangles in another order, so from 50,000 input vertices a refined mesh may
+        differ (equally valid) between one thread and two.
 
     Returns
     -------

@@ -51,6 +51,9 @@ from .tracelog import start as log_start
 from .order import gather_rows, insertion_order
 
 NO_NEW_FACET = -1        # status: a conflict point saw no new facet (cannot happen)
+# a facet's padding corner (``mesh.topology``) holds its search mark (in ``tv``) and the first
+# point of its conflict list (in ``tn``): next to the vertices and neighbours read with them
+MARK = HEAD = 3
 
 # S_ORIENT, S_ORIENT_EXACT first: ``_first_triangle`` counts into those two slots
 S_ORIENT, S_ORIENT_EXACT, S_INCIRCLE, S_INCIRCLE_EXACT, S_CREATED, S_DESTROYED, S_LOWER, \
@@ -173,12 +176,12 @@ def _never_sure(plane, j, cdx, cdy, clift):
 
 
 @_log_helper
-def facet_event(log, p, head, nextp, cavity, nc):
+def facet_event(log, p, tn, nextp, cavity, nc):
     """The trace's header of the insertion of ``p``: the points the ``nc`` visible facets
     ``cavity`` hand over (their lists, but ``p``)."""
     nm = -1
     for i in range(nc):
-        q = head[cavity[i]]
+        q = tn[4 * cavity[i] + HEAD]
         while q >= 0:
             nm += 1
             q = nextp[q]
@@ -190,14 +193,14 @@ def _insert(pts, tv, tn, ntri, p, work, stats, orient, incircle, prepare, filter
             log=None):
     """Add point ``p`` (in the list of a facet it sees) to the hull. Returns the new slot
     count, or NO_NEW_FACET."""
-    head, nextp, home, mark, cavity, bd_a, bd_b, bd_out, moving, start_at, plane = work
+    nextp, home, cavity, bd_a, bd_b, bd_out, moving, start_at, plane = work
     px = pts[p, 0]
     py = pts[p, 1]
     inside = 2 * p           # mark stamps of this insertion: visible, tested and not visible
     outside = 2 * p + 1
     f0 = home[p]
     cavity[0] = f0
-    mark[f0] = inside
+    tv[4 * f0 + MARK] = inside
     nc = 1
     nb = 0
     i = 0
@@ -207,16 +210,17 @@ def _insert(pts, tv, tn, ntri, p, work, stats, orient, incircle, prepare, filter
         i += 1
         for k in range(3):
             g = tn[4 * f + k] >> 2
-            if mark[g] != inside:
-                if mark[g] != outside:
+            mark = tv[4 * g + MARK]
+            if mark != inside:
+                if mark != outside:
                     seen, kind, ex = _sees(pts, tv, g, px, py, orient, incircle)
                     _count(stats, kind, ex)
                     if seen:
-                        mark[g] = inside
+                        tv[4 * g + MARK] = inside
                         cavity[nc] = g
                         nc += 1
                         continue
-                    mark[g] = outside
+                    tv[4 * g + MARK] = outside
                 # the edge opposite corner k of f, as f runs it (counter-clockwise)
                 bd_a[nb] = tv[4 * f + (1 if k == 0 else (2 if k == 1 else 0))]
                 bd_b[nb] = tv[4 * f + (2 if k == 0 else (0 if k == 1 else 1))]
@@ -224,9 +228,9 @@ def _insert(pts, tv, tn, ntri, p, work, stats, orient, incircle, prepare, filter
                 nb += 1
     # the conflict lists of the visible facets (their slots are about to be reused)
     for i in range(nc):
-        moving[i] = head[cavity[i]]
+        moving[i] = tn[4 * cavity[i] + HEAD]
     home[p] = -1
-    facet_event(log, p, head, nextp, cavity, nc)
+    facet_event(log, p, tn, nextp, cavity, nc)
     slots(log, REMOVED, tv, cavity, nc)
     # the cone from p over the horizon: nb = nc + 2 new facets (a, b, p), p at corner 2
     ghost_start = -1
@@ -237,7 +241,8 @@ def _insert(pts, tv, tn, ntri, p, work, stats, orient, incircle, prepare, filter
         tv[4 * n_] = a
         tv[4 * n_ + 1] = b
         tv[4 * n_ + 2] = p
-        head[n_] = -1
+        tv[4 * n_ + MARK] = -1
+        tn[4 * n_ + HEAD] = -1
         link(tn, 4 * n_ + 2, bd_out[j])
         if a == GHOST:
             ghost_start = n_      # the ghost vertex is never an array index
@@ -304,8 +309,8 @@ def _insert(pts, tv, tn, ntri, p, work, stats, orient, incircle, prepare, filter
             last = found
             f = cavity[found] if found < nc else ntri + (found - nc)
             home[q] = f
-            nextp[q] = head[f]
-            head[f] = q
+            nextp[q] = tn[4 * f + HEAD]
+            tn[4 * f + HEAD] = q
             nm += 1
             q = q_next
     stats[S_TESTS] += tests
@@ -321,7 +326,7 @@ def _insert(pts, tv, tn, ntri, p, work, stats, orient, incircle, prepare, filter
 def _hull(pts, tv, tn, work, stats, orient, incircle, prepare, filtered, log=None):
     """The lower hull of the lifted ``pts`` (distinct, in insertion order), closed by
     vertical facets. Returns ``(status, ntri)``."""
-    head, nextp, home = work[:3]
+    nextp, home = work[:2]
     n = pts.shape[0]
     status, a, b, c = _first_triangle(pts, stats, orient)
     if status != OK:
@@ -332,7 +337,7 @@ def _hull(pts, tv, tn, work, stats, orient, incircle, prepare, filtered, log=Non
     stats[S_LOWER] += 1
     stats[S_VERTICAL] += 3
     for f in range(4):
-        head[f] = -1
+        tn[4 * f + HEAD] = -1
     # every other point sees one of the four first facets: inside the closed triangle it is
     # in its circle, outside it is strictly beyond one of its edges
     for q in range(n):
@@ -343,8 +348,8 @@ def _hull(pts, tv, tn, work, stats, orient, incircle, prepare, filtered, log=Non
             _count(stats, kind, ex)
             if seen:
                 home[q] = f
-                nextp[q] = head[f]
-                head[f] = q
+                nextp[q] = tn[4 * f + HEAD]
+                tn[4 * f + HEAD] = q
                 break
     for p in range(n):
         if p == a or p == b or p == c:
@@ -390,11 +395,11 @@ def lower_hull(spts, log=None):
     tv = np.empty(4 * cap, dtype=np.int32)
     tn = np.empty(4 * cap, dtype=np.int32)
     i32 = np.int32
-    # head, nextp, home, mark, cavity, bd_a, bd_b, bd_out, moving, start_at, plane (see
-    # _insert; plane: 6 coefficients per new facet, its pages touched as used)
-    work = (np.empty(cap, i32), np.empty(m, i32), np.empty(m, i32), np.full(cap, -1, i32),
-            np.empty(cap, i32), np.empty(cap, i32), np.empty(cap, i32), np.empty(cap, i32),
-            np.empty(cap, i32), np.empty(m, i32), np.empty(6 * cap, np.float64))
+    # nextp, home, cavity, bd_a, bd_b, bd_out, moving, start_at, plane (see _insert; plane:
+    # 6 coefficients per new facet, its pages touched as used)
+    work = (np.empty(m, i32), np.empty(m, i32), np.empty(cap, i32), np.empty(cap, i32),
+            np.empty(cap, i32), np.empty(cap, i32), np.empty(cap, i32), np.empty(m, i32),
+            np.empty(6 * cap, np.float64))
     counters = np.zeros(len(STAT_NAMES), dtype=np.int64)
     build = hull_ordinary if points_are_ordinary(spts) else hull_any
     if log is None:

@@ -150,3 +150,15 @@ def test_progress_bar_line(capsys):
     quiet.t0 -= 10
     quiet.progress({"vertices": 5, "round": 1, "expected": 10})
     assert capsys.readouterr().err == ""
+
+
+def test_mesh_workers(tmp_path, capsys):
+    got = []
+    for w in ("1", "2"):
+        rc, out, err = run(capsys, "mesh", PLATE, "--min-angle", "30", "--max-area", "0.5",
+                           "--workers", w, "-o", tmp_path / f"plate{w}")
+        assert rc == 0, err
+        got.append(read_mesh(tmp_path / f"plate{w}"))
+    assert np.array_equal(got[0][0], got[1][0]) and np.array_equal(got[0][1], got[1][1])
+    rc, out, err = run(capsys, "mesh", PLATE, "--max-area", "0.5", "--workers", "0")
+    assert rc != 0 and "workers" in err

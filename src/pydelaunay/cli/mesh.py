@@ -59,6 +59,8 @@ def register(sub):
                     help="verify the mesh exactly, the angle and area bounds included")
     mp.add_argument("--plot", metavar="FILE", help="draw the mesh (.svg, or .png/.pdf)")
     mp.add_argument("--json", action="store_true", help="print a JSON summary")
+    mp.add_argument("--workers", type=int, metavar="N",
+                    help="threads (default: all cores; 1: one thread; the mesh is the same)")
     mp.add_argument("-q", "--quiet", action="store_true", help="no summary or progress lines")
     mp.add_argument("--debug", dest="debug_command", action="store_true",
                     help="show tracebacks instead of one-line errors")

@@ -101,7 +101,8 @@ def _triangulate(args):
         with warnings.catch_warnings(record=True) as caught:
             warnings.simplefilter("always")
             tri = triangulate(node, convex_hull=args.convex_hull, min_angle=args.min_angle,
-                              max_area=args.max_area, **refinement_options(args, rep))
+                              max_area=args.max_area, workers=args.workers,
+                              **refinement_options(args, rep))
         for w in caught:
             print(f"pydelaunay: warning: {w.message}", file=sys.stderr)
         points = tri.points
@@ -115,7 +116,7 @@ def _triangulate(args):
         n = points.shape[0]
         rep.enabled = n >= PROGRESS_POINTS
         rep.step(f"read {n:,} points from {args.input}")
-        tri = delaunay(points, algorithm=args.algorithm)
+        tri = delaunay(points, algorithm=args.algorithm, workers=args.workers)
         rep.step(f"triangulated: {tri.triangles.shape[0]:,} triangles")
     summary = {
         "input": str(args.input), "points": int(n),
@@ -234,6 +235,8 @@ def register(sub):
                     help="draw the triangulation: .svg (built in) or .png/.pdf (matplotlib)")
     tp.add_argument("--json", action="store_true",
                     help="print a JSON summary on stdout instead of the text one")
+    tp.add_argument("--workers", type=int, metavar="N",
+                    help="threads (default: all cores; 1: one thread)")
     tp.add_argument("-q", "--quiet", action="store_true",
                     help="no summary or progress lines (errors and --json still print)")
     # Accepted after the command too; a separate dest so that the subparser's default does

@@ -120,13 +120,30 @@ PLANE_ERRBOUND = 12.0 * 2.0 ** -53
 @njit(cache=True, inline="always")
 def _planes(pts, bd_a, bd_b, nb, px, py, plane):
     """The coefficients of new facet ``j`` = ``(bd_a[j], bd_b[j], p)`` in ``plane[6j:6j+6]``:
-    N1, N2, N3 and their permanents; a NaN permanent for a vertical facet (no plane)."""
+    N1, N2, N3 and their permanents (see ``_plane_sees``)."""
     for j in range(nb):
         a = bd_a[j]
         b = bd_b[j]
         o = 6 * j
         if a == GHOST or b == GHOST:
-            plane[o + 5] = np.nan
+            # the vertical facet through the hull edge b -> p (a is the ghost) or p -> a,
+            # seen where orient2d of the edge and q is positive: det = -orient2d = e x cd
+            # (e the edge's other end - p) for b -> p, its negation for p -> a; no lift,
+            # zero third coefficient and permanent (which names the facet vertical)
+            if a == GHOST:
+                ex = pts[b, 0] - px
+                ey = pts[b, 1] - py
+                plane[o] = -ey
+                plane[o + 1] = ex
+            else:
+                ex = pts[a, 0] - px
+                ey = pts[a, 1] - py
+                plane[o] = ey
+                plane[o + 1] = -ex
+            plane[o + 2] = 0.0
+            plane[o + 3] = abs(ey)
+            plane[o + 4] = abs(ex)
+            plane[o + 5] = 0.0
             continue
         adx = pts[a, 0] - px
         ady = pts[a, 1] - py
@@ -150,16 +167,17 @@ def _planes(pts, bd_a, bd_b, nb, px, py, plane):
 
 @njit(cache=True, inline="always")
 def _plane_sees(plane, j, cdx, cdy, clift):
-    """1 if ``q`` (``cd`` = q - p) sees new facet ``j`` by the filter, 0 if it does not, -1
-    if the filter cannot tell (or ``j`` is vertical)."""
+    """Whether ``q`` (``cd`` = q - p) sees new facet ``j`` by the filter: ``seen + 2 *
+    vertical`` (a vertical facet's test counts as an orient2d), -1 if it cannot tell."""
     o = 6 * j
     det = cdx * plane[o] + cdy * plane[o + 1] + clift * plane[o + 2]
     bound = PLANE_ERRBOUND * (abs(cdx) * plane[o + 3] + abs(cdy) * plane[o + 4]
                               + clift * plane[o + 5])
+    vertical = 2 if plane[o + 5] == 0.0 else 0
     if -det > bound:
-        return 1
+        return 1 + vertical
     if det > bound:
-        return 0
+        return vertical
     return -1
 
 
@@ -298,10 +316,10 @@ def _insert(pts, tv, tn, ntri, p, work, stats, orient, incircle, prepare, filter
                     if kind:
                         exacts_in += ex
                     else:
-                        orients += 1
                         exacts_or += ex
-                    sure = 1 if seen else 0
-                if sure == 1:
+                    sure = (1 if seen else 0) + (0 if kind else 2)
+                orients += sure >> 1
+                if sure & 1:
                     found = j
                     break
             if found < 0:

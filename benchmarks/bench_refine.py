@@ -11,6 +11,7 @@ and with ``--insertions`` the triangle counts of every insertion strategy.
 
     python benchmarks/bench_refine.py --areas 1e-4 1e-5 1e-6 --repeat 3
     python benchmarks/bench_refine.py --areas 1e-4 --insertions --counters
+    python benchmarks/bench_refine.py --areas 1e-5 1e-6 --one-thread
 
 A case of fewer than 1000 triangles (the wedge without an area bound: the fixed cost of a
 call) is timed 100 times as often.
@@ -72,11 +73,11 @@ def screw():
     return d
 
 
-def run_ours(d, angle, area, insertion="offcenter"):
+def run_ours(d, angle, area, insertion="offcenter", workers=None):
     return pydelaunay.triangulate(d["vertices"], d["segments"], holes=d.get("holes"),
                                   regions=d.get("regions"), min_angle=angle, max_area=area,
                                   size=d.get("size"), grading=d.get("grading"),
-                                  insertion=insertion)
+                                  insertion=insertion, workers=workers)
 
 
 def run_triangle(d, angle, area):
@@ -99,6 +100,9 @@ def main():
     ap.add_argument("--counters", action="store_true",
                     help="also print the refinement's counters per case (queue pops, stale "
                          "entries, insertions, cavities that needed flips)")
+    ap.add_argument("--one-thread", action="store_true",
+                    help="also time workers=1 in the same rounds (the default uses every core; "
+                         "a large job refines two parts at once) and check it gives the same mesh")
     args = ap.parse_args()
     for how in ("offcenter", "circumcenter", "grid"):
         run_ours(square(), 20, 0.1, how)              # compile (each insertion's kernels)
@@ -110,7 +114,7 @@ def main():
     for name, d, area in cases:
         mesh = run_ours(d, args.angle, area, args.insertion).check()
         ref = run_triangle(d, args.angle, area)
-        ours, theirs = [], []
+        ours, theirs, single = [], [], []
         # a call of a millisecond or less is timed many times (its fixed cost is the point)
         small = mesh.triangles.shape[0] < 1000
         for _ in range(args.repeat * (100 if small else 1)):
@@ -121,11 +125,23 @@ def main():
             t2 = time.perf_counter()
             ours.append(t1 - t0)
             theirs.append(t2 - t1)
+            if args.one_thread:
+                t0 = time.perf_counter()
+                one = run_ours(d, args.angle, area, args.insertion, workers=1)
+                single.append(time.perf_counter() - t0)
+                if not (np.array_equal(one.triangles, mesh.triangles)
+                        and np.array_equal(one.points, mesh.points)):
+                    raise SystemExit(f"{name}: workers=1 gave another mesh")
         a, b = statistics.median(ours), statistics.median(theirs)
         print(f"{name:14s} pydelaunay {mesh.triangles.shape[0]:>10,d} triangles {a:9.4f} s   "
               f"Triangle {ref['triangles'].shape[0]:>10,d} triangles {b:9.4f} s   "
               f"ratio {a / b:5.2f}   small-angle triangles kept "
               f"{mesh.stats['refine_small_input_angles']:,}", flush=True)
+        if single:
+            c = statistics.median(single)
+            print(f"{'':14s} workers=1 {c:9.4f} s (ratio {c / b:5.2f}; the default "
+                  f"{c / a:4.2f}x faster; {mesh.stats['refine_parts']} rounds in parts, "
+                  f"{mesh.stats['refine_parts_deferred']:,} insertions deferred; the same mesh)", flush=True)
         if args.counters:
             st = mesh.stats
             inserted = st["refine_circumcenters"]

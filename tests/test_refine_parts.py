@@ -39,13 +39,14 @@ def test_square_in_parts_meets_the_bounds_on_one_thread_or_two(small_parts):
     kw = dict(min_angle=30, max_area=1e-4)
     one = _run(small_parts, 1, SQUARE, RING, **kw)
     two = _run(small_parts, 2, SQUARE, RING, **kw)
-    assert one.stats["refine_parts_deferred"] > 0        # the parts ran, and left a band
+    assert one.stats["refine_parts"] == 1
+    assert one.stats["refine_parts_deferred"] > 0        # the parts left a band
     _same(one, two)
     one.check()
     assert one.stats["refine_bad_left"] == 0
     small_parts.setattr(parts, "PARTS_MIN", 10 ** 12)
     seq = _run(small_parts, 1, SQUARE, RING, **kw)
-    assert seq.stats["refine_parts_deferred"] == -1
+    assert seq.stats["refine_parts"] == 0 and seq.stats["refine_parts_deferred"] == 0
     # the same job, in another order: about as many triangles
     assert abs(one.triangles.shape[0] - seq.triangles.shape[0]) < 0.05 * seq.triangles.shape[0]
 
@@ -57,7 +58,7 @@ def test_holes_regions_and_small_angles_in_parts(small_parts):
         kw["regions"] = p.regions
     one = _run(small_parts, 1, p.vertices, p.segments, **kw)
     two = _run(small_parts, 2, p.vertices, p.segments, **kw)
-    assert one.stats["refine_parts_deferred"] >= 0
+    assert one.stats["refine_parts"] == 1
     _same(one, two)
     one.check()
     # a 2 degree wedge: its tip's small angle is reported, the rest refined
@@ -65,7 +66,7 @@ def test_holes_regions_and_small_angles_in_parts(small_parts):
     wedge = np.array([[0, 0], [1, 0], [math.cos(a), math.sin(a)], [-0.5, 0.5]])
     segs = [[0, 1], [0, 2], [1, 2], [2, 3], [3, 0]]
     m = _run(small_parts, 2, wedge, segs, min_angle=30, max_area=2e-4)
-    assert m.stats["refine_parts_deferred"] >= 0
+    assert m.stats["refine_parts"] == 1
     m.check()
 
 
@@ -141,9 +142,20 @@ def test_workers_keyword(small_parts):
     kw = dict(min_angle=30, max_area=2e-4)
     one = pd.triangulate(SQUARE, RING, workers=1, **kw)
     two = pd.triangulate(SQUARE, RING, workers=2, **kw)
-    assert one.stats["refine_parts_deferred"] >= 0
+    assert one.stats["refine_parts"] == 1
     _same(one, two)
     assert cdt.CALL_WORKERS.get() is None           # reset after the call
     for bad in (0, -1, 1.5, "2", True):
         with pytest.raises(ValueError, match="workers"):
             pd.triangulate(SQUARE, RING, workers=bad)
+
+
+def test_size_field_rounds_in_parts(small_parts):
+    def size(x, y):
+        return 0.004 + 0.03 * x
+
+    one = _run(small_parts, 1, SQUARE, RING, min_angle=28, size=size)
+    two = _run(small_parts, 2, SQUARE, RING, min_angle=28, size=size)
+    assert one.stats["refine_parts"] >= 1
+    _same(one, two)
+    one.check()

@@ -218,6 +218,9 @@ def in_parts(s, workers):
     for part in (0, 1):
         qent, qhead = new_queue(room_t + 2 * RESERVE)
         nh = queue_transfer(s["qent"], s["qhead"], qent, qhead, 0, owner, part, 0, 0, 0, 0)
+        if nh < 0:
+            raise RuntimeError("internal error: a part's refinement queue is full; please "
+                               "report this input")
         dent, dhead = new_queue(room_t // 8 + 2 * RESERVE)
         own = np.zeros_like(rstats)
         own[R_TOKEN] = rstats[R_TOKEN]
@@ -258,6 +261,9 @@ def in_parts(s, workers):
         for ent, head in (p["q"][:2], p["d"]):
             nh = queue_transfer(ent, head, s["qent"], s["qhead"], nh, owner, -1, p1["t"][0],
                                 tshift, p1["v"][0], vshift)
+            if nh < 0:
+                raise RuntimeError("internal error: the merged refinement queue is full; "
+                                   "please report this input")
     for p in parts:
         rstats[:R_TOKEN] += p["stats"][:R_TOKEN]
         rstats[R_TOKEN + 1:] += p["stats"][R_TOKEN + 1:]

@@ -222,7 +222,9 @@ def refine_mesh(I, code, area_bound, min_angle=0.0, max_steiner=None, snap=SNAP,
     stats = {name: int(v) for name, v in zip(CONFORM_STATS, cstats)}
     stats.update({name: int(v) for name, v in zip(STAT_NAMES, rstats)
                   if name != "refine_token"})
-    stats["refine_parts_deferred"] = int(parts_deferred)
+    # (summed over a size field's rounds)
+    stats["refine_parts"] = int(parts_deferred >= 0)
+    stats["refine_parts_deferred"] = max(int(parts_deferred), 0)
     stats["refine_small_input_angles"] = int(qstats[0])
     stats["refine_below_floor"] = int(qstats[1])
     left = np.empty(ntri, dtype=np.int64)

@@ -89,16 +89,6 @@ def _sees(pts, tv, f, qx, qy, orient, incircle):
     return s > 0.0, 1, e
 
 
-@njit(cache=True, inline="always")
-def _count(stats, kind, exact):
-    if kind:
-        stats[S_INCIRCLE] += 1
-        stats[S_INCIRCLE_EXACT] += exact
-    else:
-        stats[S_ORIENT] += 1
-        stats[S_ORIENT_EXACT] += exact
-
-
 # The hand-over tests a conflict point q against the new facets (a, b, p), which share p:
 # with p as the reference point, incircle(a, b, p, q) = -det, det = cdx N1 + cdy N2 +
 # clift N3 (cd = q - p, clift = |cd|^2), whose coefficients N depend on the facet only
@@ -222,6 +212,10 @@ def _insert(pts, tv, tn, ntri, p, work, stats, orient, incircle, prepare, filter
     nc = 1
     nb = 0
     i = 0
+    searched = 0             # the search's predicate calls: all, orient2d, exact ones
+    searched_or = 0
+    searched_ex_in = 0
+    searched_ex_or = 0
     # the visible facets, by a search over adjacent facets; the horizon edges on the way
     while i < nc:
         f = cavity[i]
@@ -232,7 +226,12 @@ def _insert(pts, tv, tn, ntri, p, work, stats, orient, incircle, prepare, filter
             if mark != inside:
                 if mark != outside:
                     seen, kind, ex = _sees(pts, tv, g, px, py, orient, incircle)
-                    _count(stats, kind, ex)
+                    searched += 1
+                    if kind:
+                        searched_ex_in += ex
+                    else:
+                        searched_or += 1
+                        searched_ex_or += ex
                     if seen:
                         tv[4 * g + MARK] = inside
                         cavity[nc] = g
@@ -288,7 +287,7 @@ def _insert(pts, tv, tn, ntri, p, work, stats, orient, incircle, prepare, filter
     last = 0
     nm = 0
     tests = 0
-    orients = 0              # the tests the filter leaves to the predicates, by kind
+    orients = 0
     exacts_in = 0
     exacts_or = 0
     for i in range(nc):
@@ -332,10 +331,10 @@ def _insert(pts, tv, tn, ntri, p, work, stats, orient, incircle, prepare, filter
             nm += 1
             q = q_next
     stats[S_TESTS] += tests
-    stats[S_INCIRCLE] += tests - orients
-    stats[S_INCIRCLE_EXACT] += exacts_in
-    stats[S_ORIENT] += orients
-    stats[S_ORIENT_EXACT] += exacts_or
+    stats[S_INCIRCLE] += tests - orients + searched - searched_or
+    stats[S_INCIRCLE_EXACT] += exacts_in + searched_ex_in
+    stats[S_ORIENT] += orients + searched_or
+    stats[S_ORIENT_EXACT] += exacts_or + searched_ex_or
     stats[S_UPDATES] += nm
     return ntri + 2
 
@@ -357,18 +356,47 @@ def _hull(pts, tv, tn, work, stats, orient, incircle, prepare, filtered, log=Non
     for f in range(4):
         tn[4 * f + HEAD] = -1
     # every other point sees one of the four first facets: inside the closed triangle it is
-    # in its circle, outside it is strictly beyond one of its edges
+    # in its circle, outside it is strictly beyond one of its edges. Facets 0-2 share c:
+    # (a, b, c), the ghosts (b, GHOST, c) and (GHOST, a, c) rotated to end at c, for the
+    # filter; ghost 3 (b, a, GHOST) is left to the predicates
+    bd_a, bd_b = work[3], work[4]
+    plane = work[8]
+    bd_a[0], bd_b[0], bd_a[1], bd_b[1], bd_a[2], bd_b[2] = a, b, b, GHOST, GHOST, a
+    cx = pts[c, 0]
+    cy = pts[c, 1]
+    prepare(pts, bd_a, bd_b, 3, cx, cy, plane)
+    tests = 0
+    orients = 0
+    exacts_in = 0
+    exacts_or = 0
     for q in range(n):
         if q == a or q == b or q == c:
             continue
+        qx = pts[q, 0]
+        qy = pts[q, 1]
+        cdx = qx - cx
+        cdy = qy - cy
+        clift = cdx * cdx + cdy * cdy
         for f in range(4):
-            seen, kind, ex = _sees(pts, tv, f, pts[q, 0], pts[q, 1], orient, incircle)
-            _count(stats, kind, ex)
-            if seen:
+            sure = filtered(plane, f, cdx, cdy, clift) if f < 3 else -1
+            if sure < 0:
+                seen, kind, ex = _sees(pts, tv, f, qx, qy, orient, incircle)
+                if kind:
+                    exacts_in += ex
+                else:
+                    exacts_or += ex
+                sure = (1 if seen else 0) + (0 if kind else 2)
+            orients += sure >> 1
+            tests += 1
+            if sure & 1:
                 home[q] = f
                 nextp[q] = tn[4 * f + HEAD]
                 tn[4 * f + HEAD] = q
                 break
+    stats[S_INCIRCLE] += tests - orients
+    stats[S_INCIRCLE_EXACT] += exacts_in
+    stats[S_ORIENT] += orients
+    stats[S_ORIENT_EXACT] += exacts_or
     for p in range(n):
         if p == a or p == b or p == c:
             continue

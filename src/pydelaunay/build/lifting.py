@@ -40,6 +40,7 @@ hence the arrays, are those of the plain loop.
 import numpy as np
 from numba import njit
 
+from ..mesh.prefetch import prefetch
 from ..mesh.topology import GHOST, init_triangle, link
 from .flip import ghost_edge, public_arrays, sorted_distinct
 from .incremental import (OK, _first_triangle, _incircle_any,
@@ -208,6 +209,13 @@ def _insert(pts, tv, tn, ntri, p, work, stats, orient, incircle, prepare, filter
     outside = 2 * p + 1
     f0 = home[p]
     cavity[0] = f0
+    if p + 1 < home.shape[0]:
+        # the next point's facet, unless this insertion hands the point on (then its new
+        # facet is hot anyway): its corners are read first by the next search
+        f1 = home[p + 1]
+        if f1 >= 0:
+            prefetch(tv, 4 * f1)
+            prefetch(tn, 4 * f1)
     tv[4 * f0 + MARK] = inside
     nc = 1
     nb = 0

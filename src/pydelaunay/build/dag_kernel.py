@@ -6,7 +6,8 @@ de Berg, Cheong, van Kreveld, Overmars, *Computational Geometry* (3rd ed.), sect
 bounding triangle's rules are in ``dag_symbolic``; the driver and the extraction of the
 public arrays in ``dag``.
 
-The DAG is stored as binary decision nodes of 16 bytes, ``links[v] = (c0, c1, a, b)``: an
+The DAG is stored as binary decision nodes of 16 bytes, ``links[4v:4v + 4] = (c0, c1, a, b)``
+(one flat array, like the rows that the descent reads through a flat view): an
 internal node sends q to ``c0`` when orient(a, b, q) >= 0, else to ``c1``; a leaf has
 c0 = -1 and its live slot in ``a``. A triangle replaced by two (edge split, flip) is one
 test; a triangle split in three is a node whose ``c1`` is stored as -2 - c1 (so that the
@@ -25,10 +26,20 @@ together, interleaved one step each in turn (their misses overlap), and each poi
 its own descent from where it stopped when its turn to be inserted comes. Every point still
 makes exactly the tests of a descent from the root at its insertion (the same nodes
 visited, predicates and counters): only their order in time changes.
+
+A step is short (a node, two rows, the floating-point filter), so its instructions count as
+much as its misses: the descent indexes with unsigned integers (numba then drops the
+wraparound of negative indices, whose array lengths the loop's registers could not hold),
+and it asks for each child's node with a prefetch hint, read one round later, instead of
+loading it at once to see whether it is a leaf (a load that misses holds up the processor's
+in-order retirement; a hint retires at once). At a million uniform points the two together
+made the whole build about 0.7x as long, in interleaved runs; prefetching the rows of the
+children's lines as well (a second pass per round) was measured slower than this.
 """
 import numpy as np
 from numba import njit
 
+from ..mesh.prefetch import prefetch
 from ..mesh.topology import flip, nxt, prv, split_edge, split_triangle
 from .incremental import (OK, _incircle_any, _incircle_ordinary, _orient_any,
                           _orient_ordinary, incircle_call, orient_call)
@@ -101,32 +112,34 @@ def _step(xy, links, v, qx, qy, orient):
 def _descend(xy, links, at, base, lo, hi, work, stats, orient, log=None):
     """Advance the descents of rows lo .. hi-1, from their nodes ``at[row - base]`` to the
     current leaves, one step of each in turn (``work``: scratch of hi - lo entries)."""
-    m = 0
-    for i in range(lo, hi):
-        if links[4 * at[i - base]] >= 0:
-            work[m] = i - base
-            m += 1
+    m = hi - lo
+    for j in range(m):
+        work[j] = lo - base + j
     steps = 0
     splits = 0
     exact = 0
     symbolic = 0
     while m > 0:
-        steps += m
         k = 0
         for j in range(m):
             r = work[_u(j)]
             v = at[_u(r)]
+            if links[_u(4 * v)] < 0:
+                continue     # a leaf: this descent is done
+            work[_u(k)] = r
+            k += 1
             i = base + r
             event(log, K_DAG_TEST, i, links[4 * v + 2], links[4 * v + 3], v)
             w, counted, how = _step(xy, links, v, xy[_u(2 * i)], xy[_u(2 * i + 1)], orient)
             at[_u(r)] = w
+            # the child is read one round later: ask for it now (a hint, which retires at
+            # once, where a load would hold up the processor until the line came in)
+            prefetch(links, 4 * w)
             # how: 0 filter, 1 exact, 2 symbolic (arithmetic: the kinds interleave)
             splits += 1 - counted
             symbolic += how >> 1
             exact += how & 1
-            if links[_u(4 * w)] >= 0:
-                work[_u(k)] = r
-                k += 1
+        steps += k
         m = k
     stats[S_VISITED] += steps - splits
     stats[S_ORIENT] += steps - symbolic

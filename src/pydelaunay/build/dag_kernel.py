@@ -36,7 +36,6 @@ in-order retirement; a hint retires at once). At a million uniform points the tw
 made the whole build about 0.7x as long, in interleaved runs; prefetching the rows of the
 children's lines as well (a second pass per round) was measured slower than this.
 """
-import numpy as np
 from numba import njit
 
 from ..mesh.prefetch import prefetch
@@ -49,7 +48,7 @@ from .tracelog import (K_DAG_TEST, K_DUPLICATE, K_FLIP, K_LOCATE, K_SPLIT_EDGE, 
 from .tracelog import start as log_start
 from .dag_symbolic import (S_CREATED, S_DESTROYED, S_DUPLICATES, S_FLIPS, S_ORIENT,
                            S_ORIENT_EXACT, S_SYMBOLIC, S_VISITED, _illegal, _orient_line,
-                           _orient_q)
+                           _orient_q, _u)
 
 NEED_SPACE = 10          # kernel status: the DAG is full, grow it and resume
 WINDOW = 32              # descents interleaved by the batched location
@@ -74,14 +73,6 @@ def _test(links, v, c0, c1, a, b):
     links[4 * v + 1] = c1
     links[4 * v + 2] = a
     links[4 * v + 3] = b
-
-
-@njit(cache=True, inline="always")
-def _u(i):
-    """``i`` as an unsigned index, for the descent's loads: numba then skips the wraparound
-    of negative indices (a shift, a mask and a live array length per load, which the
-    registers of the loop cannot spare). Precondition (unchecked): 0 <= i < len."""
-    return np.uint64(i)
 
 
 @njit(cache=True, inline="always")
@@ -148,7 +139,7 @@ def _descend(xy, links, at, base, lo, hi, work, stats, orient, log=None):
 
 
 @njit(cache=True, inline="always")
-def _insert(pts, tv, tn, ntri, links, nn, leaf, p, stack, stats, dup_of, orient, incircle,
+def _insert(xy, tv, tn, ntri, links, nn, leaf, p, stack, stats, dup_of, orient, incircle,
             log=None):
     """Insert real point p, located in the live triangle of ``leaf`` (Insert of the book,
     with LegalizeEdge as a loop over a stack of corners opposite p). Returns the new slot
@@ -160,7 +151,7 @@ def _insert(pts, tv, tn, ntri, links, nn, leaf, p, stack, stats, dup_of, orient,
     where = 0
     lone = 0
     for k in range(3):
-        o = _orient_q(pts, tv[4 * t + nxt(k)], tv[4 * t + prv(k)], p, stats, orient)
+        o = _orient_q(xy, tv[4 * t + nxt(k)], tv[4 * t + prv(k)], p, stats, orient)
         if o == 0.0:
             zeros += 1
             where = k
@@ -237,7 +228,7 @@ def _insert(pts, tv, tn, ntri, links, nn, leaf, p, stack, stats, dup_of, orient,
         e = tn[c]
         u = e >> 2
         d = tv[e]
-        illegal = _illegal(pts, tv[4 * t + nxt(k)], tv[4 * t + prv(k)], d, p, stats, orient,
+        illegal = _illegal(xy, tv[4 * t + nxt(k)], tv[4 * t + prv(k)], d, p, stats, orient,
                            incircle)
         legalize(log, p, tv, c, illegal)
         if illegal:
@@ -291,7 +282,7 @@ def _build(pts, xy, tv, tn, state, links, at, work, stack, stats, dup_of, orient
         # (otherwise insertions since this batch started may have replaced p's leaf: go
         # on down from it; one call site, since every inlined copy costs compile time)
         _descend(xy, links, at, base, p, hi, work, stats, orient, log)
-        ntri, nn = _insert(pts, tv, tn, ntri, links, nn, at[p - base], p, stack, stats,
+        ntri, nn = _insert(xy, tv, tn, ntri, links, nn, at[p - base], p, stack, stats,
                            dup_of, orient, incircle, log)
         p += 1
     state[ST_NEXT] = p

@@ -10,6 +10,7 @@ coordinates) is stated in the header of ``dag``:
 ``t`` infinitesimal and ``1/t << R1 << R2 << R3``. The helpers are ``inline="always"``
 so that the kernels of ``dag_kernel`` compile them into their loops.
 """
+import numpy as np
 from numba import njit
 
 from ..mesh.topology import GHOST
@@ -75,14 +76,24 @@ def _orient_line(a, b, ax, ay, bx, by, qx, qy, orient):
 
 
 @njit(cache=True, inline="always")
-def _orient_q(pts, a, b, q, stats, orient):
+def _u(i):
+    """``i`` as an unsigned index: numba then skips the wraparound of negative indices (a
+    shift, a mask and a live array length per load, which the registers of the kernels'
+    loops cannot spare). Precondition (unchecked): 0 <= i < len."""
+    return np.uint64(i)
+
+
+@njit(cache=True, inline="always")
+def _orient_q(xy, a, b, q, stats, orient):
     """Sign of orient(a, b, q) for a real row q and vertices a, b real or symbolic, counted
-    in ``stats``."""
-    ax = pts[a, 0] if a >= 0 else 0.0
-    ay = pts[a, 1] if a >= 0 else 0.0
-    bx = pts[b, 0] if b >= 0 else 0.0
-    by = pts[b, 1] if b >= 0 else 0.0
-    o, how = _orient_line(a, b, ax, ay, bx, by, pts[q, 0], pts[q, 1], orient)
+    in ``stats`` (``xy``: the rows, flat)."""
+    ra = 2 * max(a, 0)
+    rb = 2 * max(b, 0)
+    ax = xy[_u(ra)] if a >= 0 else 0.0
+    ay = xy[_u(ra + 1)] if a >= 0 else 0.0
+    bx = xy[_u(rb)] if b >= 0 else 0.0
+    by = xy[_u(rb + 1)] if b >= 0 else 0.0
+    o, how = _orient_line(a, b, ax, ay, bx, by, xy[_u(2 * q)], xy[_u(2 * q + 1)], orient)
     if how == 2:
         stats[S_SYMBOLIC] += 1
     else:
@@ -92,12 +103,13 @@ def _orient_q(pts, a, b, q, stats, orient):
 
 
 @njit(cache=True, inline="always")
-def _illegal(pts, a, b, d, p, stats, orient, incircle):
+def _illegal(xy, a, b, d, p, stats, orient, incircle):
     """LegalizeEdge's test of the edge a -> b, with the new real point p on its left and the
-    apex d (possibly the ghost) of the triangle on its right (see the module header)."""
+    apex d (possibly the ghost) of the triangle on its right (see the module header;
+    ``xy``: the rows, flat)."""
     if a >= 0 and b >= 0 and d >= 0:
-        s, e = incircle(pts[d, 0], pts[d, 1], pts[b, 0], pts[b, 1], pts[a, 0], pts[a, 1],
-                        pts[p, 0], pts[p, 1])
+        s, e = incircle(xy[_u(2 * d)], xy[_u(2 * d + 1)], xy[_u(2 * b)], xy[_u(2 * b + 1)],
+                        xy[_u(2 * a)], xy[_u(2 * a + 1)], xy[_u(2 * p)], xy[_u(2 * p + 1)])
         stats[S_INCIRCLE] += 1
         stats[S_INCIRCLE_EXACT] += e
         return s > 0.0
@@ -110,8 +122,8 @@ def _illegal(pts, a, b, d, p, stats, orient, incircle):
     # the farthest point is an endpoint: illegal iff the quadrilateral is convex at the
     # other one (zero: that endpoint lies on the segment p d, a flip would be degenerate)
     if top == b:
-        return _orient_q(pts, a, d, p, stats, orient) > 0.0
-    return _orient_q(pts, d, b, p, stats, orient) > 0.0
+        return _orient_q(xy, a, d, p, stats, orient) > 0.0
+    return _orient_q(xy, d, b, p, stats, orient) > 0.0
 
 
 @njit(cache=True)
@@ -119,5 +131,6 @@ def symbolic_tests(pts, a, b, d, p, stats):
     """The module's two symbolic rules callable from Python (for tests and teaching), with
     the ordinary predicates (precondition: ``points_are_ordinary(pts)``): the sign of
     orient(a, b, p) and LegalizeEdge's verdict on the edge a -> b with apex d."""
-    return (_orient_q(pts, a, b, p, stats, _orient_ordinary),
-            _illegal(pts, a, b, d, p, stats, _orient_ordinary, _incircle_ordinary))
+    xy = pts.reshape(2 * pts.shape[0])
+    return (_orient_q(xy, a, b, p, stats, _orient_ordinary),
+            _illegal(xy, a, b, d, p, stats, _orient_ordinary, _incircle_ordinary))

@@ -173,6 +173,24 @@ def _plane_sees(plane, j, cdx, cdy, clift):
 
 
 @njit(cache=True, inline="always")
+def _offset(pts, q, px, py):
+    """``(qx, qy, cdx, cdy, clift)``: point ``q``, ``cd = q - p`` and its lift, as the filter
+    takes them."""
+    qx = pts[q, 0]
+    qy = pts[q, 1]
+    cdx = qx - px
+    cdy = qy - py
+    return qx, qy, cdx, cdy, cdx * cdx + cdy * cdy
+
+
+@njit(cache=True, inline="always")
+def _unfiltered(pts, tv, f, qx, qy, orient, incircle):
+    """``_sees`` in the filter's terms: ``(seen + 2 * vertical, exact)``."""
+    seen, kind, ex = _sees(pts, tv, f, qx, qy, orient, incircle)
+    return (1 if seen else 0) + (0 if kind else 2), ex
+
+
+@njit(cache=True, inline="always")
 def _no_planes(pts, bd_a, bd_b, nb, px, py, plane):
     """``_planes`` for the kernels without the filter: nothing to compute."""
     return
@@ -318,6 +336,7 @@ def _insert(pts, tv, tn, ntri, p, work, stats, orient, incircle, prepare, filter
                 tests += 1
                 sure = filtered(plane, j, cdx, cdy, clift)
                 if sure < 0:
+                    # ``_unfiltered`` written out: the loop compiled about 4 % faster so
                     n_ = cavity[j] if j < nc else ntri + (j - nc)
                     seen, kind, ex = _sees(pts, tv, n_, qx, qy, orient, incircle)
                     if kind:
@@ -375,25 +394,18 @@ def _hull(pts, tv, tn, work, stats, orient, incircle, prepare, filtered, log=Non
     prepare(pts, bd_a, bd_b, 3, cx, cy, plane)
     tests = 0
     orients = 0
-    exacts_in = 0
+    exacts = 0
     exacts_or = 0
     for q in range(n):
         if q == a or q == b or q == c:
             continue
-        qx = pts[q, 0]
-        qy = pts[q, 1]
-        cdx = qx - cx
-        cdy = qy - cy
-        clift = cdx * cdx + cdy * cdy
+        qx, qy, cdx, cdy, clift = _offset(pts, q, cx, cy)
         for f in range(4):
             sure = filtered(plane, f, cdx, cdy, clift) if f < 3 else -1
             if sure < 0:
-                seen, kind, ex = _sees(pts, tv, f, qx, qy, orient, incircle)
-                if kind:
-                    exacts_in += ex
-                else:
-                    exacts_or += ex
-                sure = (1 if seen else 0) + (0 if kind else 2)
+                sure, ex = _unfiltered(pts, tv, f, qx, qy, orient, incircle)
+                exacts += ex
+                exacts_or += ex * (sure >> 1)
             orients += sure >> 1
             tests += 1
             if sure & 1:
@@ -402,7 +414,7 @@ def _hull(pts, tv, tn, work, stats, orient, incircle, prepare, filtered, log=Non
                 tn[4 * f + HEAD] = q
                 break
     stats[S_INCIRCLE] += tests - orients
-    stats[S_INCIRCLE_EXACT] += exacts_in
+    stats[S_INCIRCLE_EXACT] += exacts - exacts_or
     stats[S_ORIENT] += orients
     stats[S_ORIENT_EXACT] += exacts_or
     for p in range(n):

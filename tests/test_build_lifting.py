@@ -11,7 +11,7 @@ from hypothesis import strategies as st
 import naive
 import pydelaunay
 from brute import brute_delaunay, triangle_set
-from pydelaunay.build import lifting
+from pydelaunay.build import lifting, lifting_filter
 from pydelaunay.build.flip import public_arrays
 from pydelaunay.mesh.topology import GHOST
 
@@ -97,7 +97,7 @@ def test_duplicates_and_low_dimensions():
     assert line.dimension == 1 and line.stats["duplicates"] == 1
 
 
-# --- the hand-over's filter (lifting._planes / _plane_sees) -----------------------------------
+# --- the hand-over's filter (lifting_filter.planes / plane_sees) ------------------------------
 
 SMALLEST = 2.0 ** -180
 wide = st.one_of(st.just(0.0), st.just(1.0), st.floats(min_value=SMALLEST, max_value=1e300),
@@ -110,10 +110,10 @@ def plane_answer(a, b, p, q):
     bd_a = np.array([0 if a is not None else GHOST], dtype=np.int32)
     bd_b = np.array([1 if b is not None else GHOST], dtype=np.int32)
     plane = np.full(6, np.nan)
-    lifting._planes(pts, bd_a, bd_b, 1, p[0], p[1], plane)
+    lifting_filter.planes(pts, bd_a, bd_b, 1, p[0], p[1], plane)
     cdx = q[0] - p[0]
     cdy = q[1] - p[1]
-    return lifting._plane_sees(plane, 0, cdx, cdy, cdx * cdx + cdy * cdy)
+    return lifting_filter.plane_sees(plane, 0, cdx, cdy, cdx * cdx + cdy * cdy)
 
 
 def check_answer(a, b, p, q):

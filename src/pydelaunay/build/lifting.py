@@ -31,7 +31,7 @@ vertical facet must go), never beyond an end, so collinear hull points stay vert
 
 Speed (issue 3). The hand-over dominates (about 42 points handed over per inserted point at
 a million uniform points, 1.2 tests each): its tests share the new point, so each new facet
-gets its incircle coefficients once and a test is a filtered dot product (``_planes``); the
+gets its incircle coefficients once and a test is a filtered dot product (``lifting_filter``); the
 walk along a deleted facet's list is fused with the tests, reading the next link before the
 point is pushed on its new list, so that the walk's cache misses overlap the tests; the
 counters are kept in locals. None of this changes which facet a point goes to, so the slots,
@@ -46,6 +46,7 @@ from .flip import ghost_edge, public_arrays, sorted_distinct
 from .incremental import (OK, _first_triangle, _incircle_any,
                           _incircle_ordinary, _orient_any, _orient_ordinary, incircle_call,
                           orient_call, points_are_ordinary)
+from .lifting_filter import never_sure, no_planes, offset, plane_sees, planes
 from .tracelog import (ADDED, K_FACET, NONE, REMOVED, _log_helper, event, relabel, slot,
                        slots)
 from .tracelog import start as log_start
@@ -90,116 +91,11 @@ def _sees(pts, tv, f, qx, qy, orient, incircle):
     return s > 0.0, 1, e
 
 
-# The hand-over tests a conflict point q against the new facets (a, b, p), which share p:
-# with p as the reference point, incircle(a, b, p, q) = -det, det = cdx N1 + cdy N2 +
-# clift N3 (cd = q - p, clift = |cd|^2), whose coefficients N depend on the facet only
-# (Shewchuk's incircle(a, b, q, p), its six products grouped by the factor of q). Computed
-# once per facet, they leave a dot product per test. Error bound: each monomial of the exact
-# determinant (such as cdx bdx^2 ady) meets at most 11 roundings on its way into det (4
-# differences: cdx, bdx twice, ady; 2 in the lift; 1 in blift ady; 1 in N1's difference; 1
-# in cdx N1; 2 in the sum), so |det - exact| <= gamma_11 P, P the sum of the monomials'
-# magnitudes, which the same evaluation on magnitudes (the bound's permanent) underestimates
-# by at most (1 - eps)^11; 12 eps covers both and the rounding of the bound. Where the filter
-# cannot tell, the full predicate decides, so the results are the predicate's. The range
-# argument of ``incircle_filtered_unguarded`` holds for the same products (nonzero terms
-# >= 2^-1012, overflow makes the bound inf or NaN, which decides nothing), so the filter
-# serves the ordinary points only; ``hull_any`` and the trace keep the full predicate
-# (``_no_planes``).
-PLANE_ERRBOUND = 12.0 * 2.0 ** -53
-
-
-@njit(cache=True, inline="always")
-def _planes(pts, bd_a, bd_b, nb, px, py, plane):
-    """The coefficients of new facet ``j`` = ``(bd_a[j], bd_b[j], p)`` in ``plane[6j:6j+6]``:
-    N1, N2, N3 and their permanents (see ``_plane_sees``)."""
-    for j in range(nb):
-        a = bd_a[j]
-        b = bd_b[j]
-        o = 6 * j
-        if a == GHOST or b == GHOST:
-            # the vertical facet through the hull edge b -> p (a is the ghost) or p -> a,
-            # seen where orient2d of the edge and q is positive: det = -orient2d = e x cd
-            # (e the edge's other end - p) for b -> p, its negation for p -> a; no lift,
-            # zero third coefficient and permanent (which names the facet vertical)
-            if a == GHOST:
-                ex = pts[b, 0] - px
-                ey = pts[b, 1] - py
-                plane[o] = -ey
-                plane[o + 1] = ex
-            else:
-                ex = pts[a, 0] - px
-                ey = pts[a, 1] - py
-                plane[o] = ey
-                plane[o + 1] = -ex
-            plane[o + 2] = 0.0
-            plane[o + 3] = abs(ey)
-            plane[o + 4] = abs(ex)
-            plane[o + 5] = 0.0
-            continue
-        adx = pts[a, 0] - px
-        ady = pts[a, 1] - py
-        bdx = pts[b, 0] - px
-        bdy = pts[b, 1] - py
-        alift = adx * adx + ady * ady
-        blift = bdx * bdx + bdy * bdy
-        u = blift * ady
-        v = alift * bdy
-        plane[o] = u - v
-        plane[o + 3] = abs(u) + abs(v)
-        u = alift * bdx
-        v = blift * adx
-        plane[o + 1] = u - v
-        plane[o + 4] = abs(u) + abs(v)
-        u = adx * bdy
-        v = bdx * ady
-        plane[o + 2] = u - v
-        plane[o + 5] = abs(u) + abs(v)
-
-
-@njit(cache=True, inline="always")
-def _plane_sees(plane, j, cdx, cdy, clift):
-    """Whether ``q`` (``cd`` = q - p) sees new facet ``j`` by the filter: ``seen + 2 *
-    vertical`` (a vertical facet's test counts as an orient2d), -1 if it cannot tell."""
-    o = 6 * j
-    det = cdx * plane[o] + cdy * plane[o + 1] + clift * plane[o + 2]
-    bound = PLANE_ERRBOUND * (abs(cdx) * plane[o + 3] + abs(cdy) * plane[o + 4]
-                              + clift * plane[o + 5])
-    vertical = 2 if plane[o + 5] == 0.0 else 0
-    if -det > bound:
-        return 1 + vertical
-    if det > bound:
-        return vertical
-    return -1
-
-
-@njit(cache=True, inline="always")
-def _offset(pts, q, px, py):
-    """``(qx, qy, cdx, cdy, clift)``: point ``q``, ``cd = q - p`` and its lift, as the filter
-    takes them."""
-    qx = pts[q, 0]
-    qy = pts[q, 1]
-    cdx = qx - px
-    cdy = qy - py
-    return qx, qy, cdx, cdy, cdx * cdx + cdy * cdy
-
-
 @njit(cache=True, inline="always")
 def _unfiltered(pts, tv, f, qx, qy, orient, incircle):
     """``_sees`` in the filter's terms: ``(seen + 2 * vertical, exact)``."""
     seen, kind, ex = _sees(pts, tv, f, qx, qy, orient, incircle)
     return (1 if seen else 0) + (0 if kind else 2), ex
-
-
-@njit(cache=True, inline="always")
-def _no_planes(pts, bd_a, bd_b, nb, px, py, plane):
-    """``_planes`` for the kernels without the filter: nothing to compute."""
-    return
-
-
-@njit(cache=True, inline="always")
-def _never_sure(plane, j, cdx, cdy, clift):
-    """``_plane_sees`` for the kernels without the filter."""
-    return -1
 
 
 @_log_helper
@@ -399,7 +295,7 @@ def _hull(pts, tv, tn, work, stats, orient, incircle, prepare, filtered, log=Non
     for q in range(n):
         if q == a or q == b or q == c:
             continue
-        qx, qy, cdx, cdy, clift = _offset(pts, q, cx, cy)
+        qx, qy, cdx, cdy, clift = offset(pts, q, cx, cy)
         for f in range(4):
             sure = filtered(plane, f, cdx, cdy, clift) if f < 3 else -1
             if sure < 0:
@@ -433,22 +329,22 @@ def hull_ordinary(pts, tv, tn, work, stats):
     """Fill ``tv``/``tn`` with the ghost-closed lower hull of the lifted ``pts`` (distinct);
     ``work`` holds the scratch arrays of ``triangulate``. Returns ``(status, ntri)``.
     Precondition: ``points_are_ordinary(pts)``."""
-    return _hull(pts, tv, tn, work, stats, _orient_ordinary, _incircle_ordinary, _planes,
-                 _plane_sees)
+    return _hull(pts, tv, tn, work, stats, _orient_ordinary, _incircle_ordinary, planes,
+                 plane_sees)
 
 
 @njit(cache=True, _nrt=False)
 def hull_any(pts, tv, tn, work, stats):
     """``hull_ordinary`` for any finite input (guarded filters, big integers)."""
-    return _hull(pts, tv, tn, work, stats, _orient_any, _incircle_any, _no_planes,
-                 _never_sure)
+    return _hull(pts, tv, tn, work, stats, _orient_any, _incircle_any, no_planes,
+                 never_sure)
 
 
 @njit(cache=True)
 def hull_traced(pts, tv, tn, work, stats, log):
     """``hull_any`` filling the event ``log`` (see ``incremental.triangulate_traced``)."""
-    return _hull(pts, tv, tn, work, stats, orient_call, incircle_call, _no_planes,
-                 _never_sure, log)
+    return _hull(pts, tv, tn, work, stats, orient_call, incircle_call, no_planes,
+                 never_sure, log)
 
 
 def lower_hull(spts, log=None):

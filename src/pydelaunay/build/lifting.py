@@ -33,9 +33,11 @@ Speed (issue 3). The hand-over dominates (about 42 points handed over per insert
 a million uniform points, 1.2 tests each): its tests share the new point, so each new facet
 gets its incircle coefficients once and a test is a filtered dot product (``lifting_filter``); the
 walk along a deleted facet's list is fused with the tests, reading the next link before the
-point is pushed on its new list, so that the walk's cache misses overlap the tests; the
-counters are kept in locals. None of this changes which facet a point goes to, so the slots,
-hence the arrays, are those of the plain loop.
+point is pushed on its new list, so that the walk's cache misses overlap the tests; a
+facet's search mark and list head live in its padding corner (``MARK``, ``HEAD``), next to
+the corners read with them; the next point's facet is prefetched; the counters are kept in
+locals. None of this changes which facet a point goes to, so the slots, hence the arrays,
+are those of the plain loop (tested against the kernel without the filter).
 """
 import numpy as np
 from numba import njit

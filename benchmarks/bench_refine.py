@@ -106,6 +106,10 @@ def main():
     args = ap.parse_args()
     for how in ("offcenter", "circumcenter", "grid"):
         run_ours(square(), 20, 0.1, how)              # compile (each insertion's kernels)
+    # and the paths of large jobs (the two-threaded vertex build a lattice of 50,000 seeds
+    # takes, the refinement in parts)
+    run_ours(square(), 20, 1e-5, "grid")
+    run_ours(square(), 20, 2e-6)
     cases = [(f"square a{a:g}", square(), a) for a in args.areas]
     cases += [("wedge 1deg", wedge(1.0), None), ("wedge 1deg a1e-5", wedge(1.0), 1e-5),
               ("comb a1e-5", comb(), 1e-5), ("plate", plate(), 1e-3)]

@@ -1,10 +1,12 @@
 """Delaunay refinement of a large job on two threads: the mesh cut in two parts, each refined
 by its own thread, then the band where they meet by the sequential kernel.
 
-The idea is the one behind the parallel refinement of Chernikov and Chrisochoides (2004,
-*Parallel guaranteed quality Delaunay uniform mesh refinement*, and Nave, Chrisochoides and
-Chew's earlier work): two insertions may run at the same time when their cavities are
-disjoint and do not touch. Here the ownership is static, so no lock is needed:
+The idea is the one behind parallel Delaunay refinement (Spielman, Teng and Ungor 2002,
+*Parallel Delaunay refinement: algorithms and analyses*: independent points inserted at once
+give what Ruppert's method gives inserting them in turn; Chernikov and Chrisochoides 2009, *A
+template for developing next generation parallel Delaunay refinement methods*, FEAD 45: points
+are Delaunay-independent when their cavities neither overlap nor touch). Here the ownership is
+static, so no lock is needed:
 
 1. The sequential kernel refines the job for a small share of its expected vertices (the
    largest triangles go first, so the mesh is then evenly coarse).

@@ -152,12 +152,15 @@ def test_progress_bar_line(capsys):
     assert capsys.readouterr().err == ""
 
 
-def test_mesh_workers(tmp_path, capsys):
+def test_mesh_workers(tmp_path, capsys, monkeypatch):
+    from pydelaunay.refine import parts
+    monkeypatch.setattr(parts, "PARTS_MIN", 500)     # so that the job is refined in parts
     got = []
     for w in ("1", "2"):
-        rc, out, err = run(capsys, "mesh", PLATE, "--min-angle", "30", "--max-area", "0.5",
-                           "--workers", w, "-o", tmp_path / f"plate{w}")
+        rc, out, err = run(capsys, "mesh", PLATE, "--min-angle", "30", "--max-area", "0.02",
+                           "--workers", w, "-o", tmp_path / f"plate{w}", "--json")
         assert rc == 0, err
+        assert json.loads(out)["stats"]["refine_parts"] == 1
         got.append(read_mesh(tmp_path / f"plate{w}"))
     assert np.array_equal(got[0][0], got[1][0]) and np.array_equal(got[0][1], got[1][1])
     rc, out, err = run(capsys, "mesh", PLATE, "--max-area", "0.5", "--workers", "0")

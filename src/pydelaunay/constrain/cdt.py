@@ -78,9 +78,10 @@ def check_segments(seg, n, dup_rows, key):
 
 
 @njit(cache=True)
-def _work_items(segments, order, dup_of, wa, wb, ws):
+def _work_items(segments, order, dup_of, wa, wb, ws, sa, sb):
     """The pending pieces: the segments in internal ids (duplicates resolved to the vertex
-    kept), last first, so that segment 0 is popped first."""
+    kept), last first, so that segment 0 is popped first; ``sa``, ``sb``: the same ends
+    in segment order."""
     n = order.shape[0]
     inverse = np.empty(n, dtype=np.int32)
     for i in range(n):
@@ -93,6 +94,8 @@ def _work_items(segments, order, dup_of, wa, wb, ws):
         wa[q] = dup_of[a] if dup_of[a] >= 0 else a
         wb[q] = dup_of[b] if dup_of[b] >= 0 else b
         ws[q] = s
+        sa[s] = wa[q]
+        sb[s] = wb[q]
 
 
 # the ``workers`` of the ``triangulate`` call under way (None: not given)
@@ -107,6 +110,15 @@ def _workers(workers):
     if workers is None:
         workers = WORKERS if WORKERS is not None else (os.cpu_count() or 1)
     return workers
+
+
+def pairs(a, b):
+    """``np.stack([a, b], axis=1)`` for two 1-d arrays of one dtype (a few times cheaper on
+    the short arrays of a small call)."""
+    out = np.empty((a.shape[0], 2), dtype=a.dtype)
+    out[:, 0] = a
+    out[:, 1] = b
+    return out
 
 
 def _grow(a, size, fill=None):
@@ -141,8 +153,10 @@ def triangulate_vertices(points, nseg=0, workers=None):
     the input, the incremental build runs."""
     n = points.shape[0]
     capv = n + max(16, nseg // 16)
-    workers = _workers(workers)
-    if workers > 1 and n >= max(PARALLEL_MIN, 4):
+    # (the thread count is resolved only for an input large enough to split: reading the
+    # number of cores costs a small call several microseconds)
+    if n >= max(PARALLEL_MIN, 4) and _workers(workers) > 1:
+        workers = _workers(workers)
         got = build_split_internal(points, capv, workers)
         if got is not None:
             return Internal(OK, n, got["pts"], n, got["tv"], got["tn"], got["tc"], got["vt"],
@@ -153,10 +167,11 @@ def triangulate_vertices(points, nseg=0, workers=None):
     spts = gather_rows(points, order)
     order = order.astype(np.int32)
     status, tv, tn, ntri, dup_of, counters = build_internal(spts, capacity=capv)
-    stats = {name: int(v) for name, v in zip(STAT_NAMES, counters)}
+    stats = dict(zip(STAT_NAMES, counters.tolist()))
     dup_rows = np.full(n, -1, dtype=np.int64)
     hits = np.nonzero(dup_of >= 0)[0]
-    dup_rows[order[hits]] = order[dup_of[hits]]
+    if hits.size:
+        dup_rows[order[hits]] = order[dup_of[hits]]
     if status != OK:
         return Internal(status, n, spts, n, tv, tn, None, None, 0, order, dup_rows,
                         np.empty((0, 2), np.int32), stats)
@@ -183,14 +198,12 @@ def insert(I, segments, snap=SNAP):
     wa = np.empty(capw, dtype=np.int32)
     wb = np.empty(capw, dtype=np.int32)
     ws = np.empty(capw, dtype=np.int32)
-    _work_items(segments, order, I.dup_of, wa, wb, ws)
-    nwork = nseg
-    pieces = np.zeros(nseg, dtype=np.int64)
-    # the input endpoints of each segment (the work items start as exactly these)
+    # sa, sb: the input endpoints of each segment (the work items start as exactly these)
     sa = np.empty(nseg, dtype=np.int32)
     sb = np.empty(nseg, dtype=np.int32)
-    sa[ws[:nseg]] = wa[:nseg]
-    sb[ws[:nseg]] = wb[:nseg]
+    _work_items(segments, order, I.dup_of, wa, wb, ws, sa, sb)
+    nwork = nseg
+    pieces = np.zeros(nseg, dtype=np.int64)
     bend_v = np.empty(64, dtype=np.int32)
     bend_s = np.empty(64, dtype=np.int32)
     nbend = 0
@@ -228,11 +241,11 @@ def insert(I, segments, snap=SNAP):
         if nbend + 2 > bend_v.shape[0]:      # (only when full: doubling every round would
             size = 2 * bend_v.shape[0] + 64   # outgrow the mesh exponentially)
             bend_v, bend_s = _grow(bend_v, size), _grow(bend_s, size)
-    stats.update({name: int(v) for name, v in zip(SEGMENT_STATS, sstats)})
+    stats.update(zip(SEGMENT_STATS, sstats.tolist()))
     # (the labels of the crossing vertices are their own rows; none added: no copy)
     I.labels = order if nv == n else np.concatenate([order, np.arange(n, nv, dtype=np.int32)])
-    I.bends = np.stack([bend_v[:nbend], bend_s[:nbend]], axis=1)
+    I.bends = pairs(bend_v[:nbend], bend_s[:nbend])
     I.pieces = pieces
-    I.segment_ends = np.stack([sa, sb], axis=1)
+    I.segment_ends = pairs(sa, sb)
     I.pts, I.nv, I.tv, I.tn, I.tc, I.vt, I.ntri = pts, nv, tv, tn, tc, vt, ntri
     return I

@@ -56,6 +56,16 @@ def _number_half(tv, lo, hi, state, newid):
     return m, ghosts
 
 
+@njit(cache=True, _nrt=False)
+def first_real(tv, ntri):
+    """The first slot below ``ntri`` whose three vertices are all real (not a ghost nor a
+    deleted slot), or -1."""
+    for t in range(ntri):
+        if tv[4 * t] >= 0 and tv[4 * t + 1] >= 0 and tv[4 * t + 2] >= 0:
+            return t
+    return -1
+
+
 @njit(cache=True, nogil=True, _nrt=False)
 def _shift(newid, lo, hi, by):
     for t in range(lo, hi):
@@ -66,6 +76,9 @@ def _shift(newid, lo, hi, by):
 def number_kept(tv, ntri, state, newid):
     """``newid[t]``: the public number of each real slot ``t < ntri`` whose state is not 1
     (removed), in slot order, else -1. Returns the count and the number of ghost slots."""
+    if ntri < PARALLEL_MIN:
+        # (one thread: one pass over both halves numbers them as the two passes do)
+        return _number_half(tv, 0, ntri, state, newid)
     mid = ntri // 2
     (m0, g0), (m1, g1) = run_pair(lambda: _number_half(tv, 0, mid, state, newid),
                                   lambda: _number_half(tv, mid, ntri, state, newid),
@@ -169,6 +182,17 @@ def fill_kept_parts(tv, tn, tc, ntri, comp, newid, labels, attr_comp, area_comp,
     """
     mid = ntri // 2
     room = seg_out.shape[0]
+    if ntri < PARALLEL_MIN:
+        # one thread: one pass over both halves lists the subsegments in slot order, as the
+        # two passes and their rows do (a small call saves two kernel calls)
+        marked = np.empty(room, dtype=np.int32)
+        count = np.zeros(nseg, dtype=np.int64)
+        k = _fill_half(tv, tn, tc, 0, ntri, comp, newid, labels, attr_comp, area_comp,
+                       triangles, neighbors, edge_segment, attributes, max_area, marked, count)
+        total = _first_rows(count, np.zeros(nseg, dtype=np.int64), nseg)
+        _place_half(tv, tn, tc, newid, labels, marked, k, count, edge_segment, seg_out,
+                    origin_out)
+        return total
     marked0 = np.empty(room, dtype=np.int32)
     marked1 = np.empty(room, dtype=np.int32)
     count0 = np.zeros(nseg, dtype=np.int64)

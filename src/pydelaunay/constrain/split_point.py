@@ -193,7 +193,14 @@ def record_splits(I, pts, nv, tv, tn, tc, vt, ntri, nv0, bend_v, bend_s, nbend):
     """Store a splitting kernel's result in ``I``: the arrays, labels for the vertices added
     after ``nv0``, their bends, and one more edge per bend for its segment."""
     I.labels = np.concatenate([I.labels[:nv0], np.arange(nv0, nv, dtype=np.int32)])
-    I.bends = np.concatenate([I.bends, np.stack([bend_v[:nbend], bend_s[:nbend]], axis=1)])
-    if getattr(I, "pieces", None) is not None:
-        I.pieces = I.pieces + np.bincount(bend_s[:nbend], minlength=I.pieces.size)
+    if nbend:
+        # (no bend: the arrays stay as they are, which saves a small call a few copies)
+        k = I.bends.shape[0]
+        bends = np.empty((k + nbend, 2), dtype=np.int32)
+        bends[:k] = I.bends
+        bends[k:, 0] = bend_v[:nbend]
+        bends[k:, 1] = bend_s[:nbend]
+        I.bends = bends
+        if getattr(I, "pieces", None) is not None:
+            I.pieces = I.pieces + np.bincount(bend_s[:nbend], minlength=I.pieces.size)
     I.pts, I.nv, I.tv, I.tn, I.tc, I.vt, I.ntri = pts, nv, tv, tn, tc, vt, ntri

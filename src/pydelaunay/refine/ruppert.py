@@ -8,6 +8,7 @@ it is done (growing what it asks for, reporting progress), and turns its counter
 import math
 
 import numpy as np
+from numba import njit
 
 from ..constrain.cdt import SNAP, _grow, _workers
 from ..constrain.conform import STAT_NAMES as CONFORM_STATS
@@ -52,6 +53,36 @@ def offcenter_constant(min_angle):
     return 0.98 * 0.5 / math.tan(math.radians(min_angle) / 2.0)
 
 
+@njit(cache=True)
+def _subsegment_queue(tv, tn, tc, ntri, nv, capv, center):
+    """The subsegments (each once, from the corner below its twin) as the first ``nq``
+    entries of the pending pairs ``qa``, ``qb`` (with room for ``4 capv + 64`` more);
+    ``center[v]`` for the vertices ``v < nv`` of at least two subsegments. Returns
+    ``(qa, qb, nq)``."""
+    nq = 0
+    for c in range(4 * ntri):
+        if tc[c] >= 0 and c < tn[c]:
+            nq += 1
+    qa = np.empty(2 * nq + 4 * capv + 64, dtype=np.int32)
+    qb = np.empty(qa.shape[0], dtype=np.int32)
+    degree = np.zeros(nv, dtype=np.int64)
+    q = 0
+    for c in range(4 * ntri):
+        if tc[c] >= 0 and c < tn[c]:
+            t = c >> 2
+            k = c & 3
+            a = tv[4 * t + (k + 1) % 3]
+            b = tv[4 * t + (k + 2) % 3]
+            qa[q] = a
+            qb[q] = b
+            degree[a] += 1
+            degree[b] += 1
+            q += 1
+    for v in range(nv):
+        center[v] = degree[v] >= 2
+    return qa, qb, nq
+
+
 def refine_mesh(I, code, area_bound, min_angle=0.0, max_steiner=None, snap=SNAP,
                 floor=0.0, insertion="offcenter", progress=None, split_boundary=True,
                 split_segments=True):
@@ -70,12 +101,6 @@ def refine_mesh(I, code, area_bound, min_angle=0.0, max_steiner=None, snap=SNAP,
     pts, tv, tn, tc, vt, ntri, nv = I.pts, I.tv, I.tn, I.tc, I.vt, I.ntri, I.nv
     bound = ratio_bound(min_angle)
     floor2 = float(floor) ** 2
-    corners = np.nonzero(tc[:4 * ntri] >= 0)[0]
-    corners = corners[corners < tn[corners]]
-    t, k = corners >> 2, corners & 3
-    qa0 = tv[4 * t + (k + 1) % 3]
-    qb0 = tv[4 * t + (k + 2) % 3]
-    degree = np.bincount(np.concatenate([qa0, qb0]), minlength=nv)
     capv = pts.shape[0]
     # at least MIN_ROOM new vertices: a small job (no area bound) is then done in one
     # kernel call, not one that asks for room and a second after the arrays grew
@@ -95,7 +120,9 @@ def refine_mesh(I, code, area_bound, min_angle=0.0, max_steiner=None, snap=SNAP,
         tv, tn, tc = _grow(tv, 8 * capv + 64), _grow(tn, 8 * capv + 64), \
             _grow(tc, 8 * capv + 64, -1)
     center = np.zeros(capv, dtype=np.bool_)
-    center[:nv] = degree[:nv] >= 2
+    # every subsegment once, to be checked for encroachment first; ``center``: the vertices
+    # where two subsegments meet
+    qa, qb, nq = _subsegment_queue(tv, tn, tc, ntri, nv, capv, center)
     if getattr(I, "refine_center", None) is not None:
         # a later round: the vertices added on segments before are not where segments meet
         center[:I.refine_center.size] = I.refine_center
@@ -110,9 +137,6 @@ def refine_mesh(I, code, area_bound, min_angle=0.0, max_steiner=None, snap=SNAP,
     code_all = np.zeros(capt, dtype=np.int32)
     code_all[:ntri] = code[:ntri]
     code = code_all
-    qa = _grow(qa0.astype(np.int32), 2 * corners.size + 4 * capv + 64)
-    qb = _grow(qb0.astype(np.int32), qa.shape[0])
-    nq = corners.size
     # boundary splits grow like sqrt(vertices): 3,729 for the 784,032 vertices of the unit
     # square at max_area 1e-6 (4 sqrt(capv) was just short of them, and a full record
     # stops the kernel for a second call)
@@ -219,9 +243,9 @@ def refine_mesh(I, code, area_bound, min_angle=0.0, max_steiner=None, snap=SNAP,
         size = max(queue_capacity(qent), 2 * capt + 2 * RESERVE, 2 * nh + 2 * RESERVE)
         if size > queue_capacity(qent):
             qent = grow_queue(qent, size)
-    stats = {name: int(v) for name, v in zip(CONFORM_STATS, cstats)}
-    stats.update({name: int(v) for name, v in zip(STAT_NAMES, rstats)
-                  if name != "refine_token"})
+    stats = dict(zip(CONFORM_STATS, cstats.tolist()))
+    stats.update(zip(STAT_NAMES, rstats.tolist()))
+    del stats["refine_token"]
     # (summed over a size field's rounds)
     stats["refine_parts"] = int(parts_deferred >= 0)
     stats["refine_parts_deferred"] = max(int(parts_deferred), 0)

@@ -7,6 +7,7 @@ import warnings
 import numpy as np
 
 from ..constrain import regions as reg
+from ..constrain.extract import first_real
 
 
 class DomainWarning(UserWarning):
@@ -15,8 +16,10 @@ class DomainWarning(UserWarning):
 
 
 def _centroid(I, t):
-    v = I.tv[4 * t:4 * t + 3]
-    return tuple(float(x) for x in I.pts[v].mean(axis=0))
+    # (in Python floats: the same sum in the same order and the same division as numpy's
+    # mean of the three rows, at a tenth of its cost on a small call)
+    a, b, c = I.pts[I.tv[4 * t:4 * t + 3]].tolist()
+    return ((a[0] + b[0] + c[0]) / 3, (a[1] + b[1] + c[1]) / 3)
 
 
 def _classify(I, hole_pts, region_rows, convex_hull, fill, toggles):
@@ -42,8 +45,7 @@ def _classify(I, hole_pts, region_rows, convex_hull, fill, toggles):
         reg.flood_outside(I.tv, I.tn, I.tc, I.ntri, ghost, state, 1, queue)
     start = int(I.vt[0]) >> 2
     if reg.is_ghost(I.tv, start):
-        start = int(np.nonzero(np.all(I.tv[:4 * I.ntri].reshape(-1, 4)[:, :3] >= 0,
-                                      axis=1))[0][0])
+        start = first_real(I.tv, I.ntri)
     rng = np.array([0x2545F4914F6CDD1D], dtype=np.uint64)
     effective = []
     escaped = []

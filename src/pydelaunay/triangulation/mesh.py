@@ -83,8 +83,7 @@ class Mesh(_MeshChecks, Triangulation):
     def __init__(self, points, triangles, neighbors, hull, vertex_map, stats, **parts):
         super().__init__(points, triangles, neighbors, hull, vertex_map, 2, stats)
         self.algorithm = "constrained"
-        for name, value in parts.items():
-            setattr(self, name, value)
+        self.__dict__.update(parts)     # (plain attributes: no descriptor has these names)
 
     def refine(self, min_angle=None, max_area=None, *, size=None, grading=None,
                insertion="offcenter", max_steiner=None, quadratic=False,

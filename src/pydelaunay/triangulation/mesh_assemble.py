@@ -44,7 +44,7 @@ def _assemble(cls, I, pts, seg, keep_rows, repeated, hole_pts, region_rows, conv
     sub_origin = local if k == room else local[:k].copy()
     N = I.nv
     points = np.concatenate([pts, I.pts[n:N]])
-    if np.any(I.dup_rows >= 0):
+    if (I.dup_rows >= 0).any():
         dup_rows = np.concatenate([I.dup_rows, np.full(N - n, -1, dtype=np.int64)])
         vertex_map, smallest = _merge_duplicates(N, dup_rows)
         triangles = smallest[triangles]
@@ -55,7 +55,9 @@ def _assemble(cls, I, pts, seg, keep_rows, repeated, hole_pts, region_rows, conv
     hull = reg.hull_loop(I.tv, I.tn, I.ntri, I.labels, N)
     if smallest is not vertex_map:
         hull = smallest[hull]
-    hull = np.roll(hull, -int(np.argmin(hull)))
+    first = int(hull.argmin())
+    if first:
+        hull = np.concatenate([hull[first:], hull[:first]])
     # crossing vertices: markers and attributes from their first segment
     bends = I.bends.astype(np.int64)
     bends[:, 0] = smallest[I.labels[bends[:, 0]]]

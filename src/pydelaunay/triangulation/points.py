@@ -344,16 +344,18 @@ def delaunay(points, algorithm=None, workers=None):
     """
     if algorithm is not None:
         run = _algorithm(algorithm)
-    workers = _workers(workers)
+    # (validated now, but the cores counted only where they are used: counting them costs
+    # a small call several microseconds)
+    workers = None if workers is None else _workers(workers)
     pts = as_points(points)
     if algorithm is None:
-        algorithm = "divide-conquer" if workers > 1 and pts.shape[0] >= parallel.PARALLEL_MIN \
-            else "incremental"
+        algorithm = "divide-conquer" if pts.shape[0] >= parallel.PARALLEL_MIN and \
+            (workers or _workers(None)) > 1 else "incremental"
         run = _algorithm(algorithm)
     if algorithm == "divide-conquer":
-        result = parallel.triangulate(pts, workers)
+        result = parallel.triangulate(pts, workers or _workers(None))
     elif algorithm in ("sweephull", "flip"):
-        result = run(pts, workers=workers)
+        result = run(pts, workers=workers or _workers(None))
     else:
         result = run(pts)
     tri = _finish(pts, *result)

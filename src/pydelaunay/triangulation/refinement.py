@@ -174,7 +174,9 @@ def refinement_args(min_angle, max_area, max_steiner, conforming, size=None, gra
 def _states_of_codes(ncodes):
     """The region state of each of the first ``ncodes`` codes: code 0 is removed (state 1),
     code ``c > 0`` stands for state ``c - 1``."""
-    return np.concatenate([[1], np.arange(ncodes - 1)]).astype(np.int32)
+    states = np.arange(-1, ncodes - 1, dtype=np.int32)
+    states[0] = 1
+    return states
 
 
 def _feature_sizes(I, code):
@@ -295,7 +297,9 @@ def refine_domain(I, classified, min_angle, max_area, max_steiner, snap, nsize,
     that never passes stops."""
     state, _attr, area_c, _eff, _esc = classified
     # code: 0 removed; 1 + state otherwise (1: no region, 3 + r: region r)
-    code = np.where(state == 1, 0, state + 1).astype(np.int32)
+    code = state.astype(np.int32)
+    code += 1
+    code[state == 1] = 0
     bound = np.full(area_c.size + 1, np.inf)
     glob = np.inf if max_area is None else float(max_area)
     bound[1:] = np.fmin(np.where(np.isnan(area_c), np.inf, area_c), glob)
@@ -324,9 +328,12 @@ def refine_domain(I, classified, min_angle, max_area, max_steiner, snap, nsize,
         if progress is not None:
             progress({"vertices": I.nv - nv0, "round": done_rounds,
                       "expected": I.nv - nv0})
-        for k, v in stats.items():
-            total[k] = (total.get(k, 0) + v) if not isinstance(v, bool) else \
-                (total.get(k, False) or v)
+        if not total:
+            total = dict(stats)     # (the first round: what the loop below would give)
+        else:
+            for k, v in stats.items():
+                total[k] = (total.get(k, 0) + v) if not isinstance(v, bool) else \
+                    (total.get(k, False) or v)
         if rounds is None or stats["refine_stopped_by_budget"]:
             break
         new = rounds.retable(code, first=False, left=left)
@@ -345,7 +352,8 @@ def refine_domain(I, classified, min_angle, max_area, max_steiner, snap, nsize,
         I.graded_features = (I.pts[:rounds.features.size].copy(), rounds.features.copy())
     I.stats.update(total)
     state_of = _states_of_codes(area_c.size + 1) if rounds is None else rounds.state_of
-    out = np.where(code == 0, 1, state_of[code]).astype(np.int32)
+    out = state_of[code].astype(np.int32, copy=False)
+    out[code == 0] = 1
     return left, out, exhausted
 
 

@@ -16,6 +16,7 @@ from numba import njit
 
 HILBERT_BITS = 16          # cells per axis: 2**16; the key uses 32 bits
 RADIX_BITS = 11            # 2048 buckets per pass: the histogram stays in L1
+SMALL_SORT = 32            # up to this many keys radix_argsort sorts by insertion
 FIRST_ROUND_SIZE = 64      # points expected in the first BRIO round
 
 
@@ -150,6 +151,20 @@ def radix_argsort(keys, bits, order, k_out, o_out):
     n = keys.shape[0]
     for i in range(n):
         order[i] = i
+    if n <= SMALL_SORT:
+        # a few keys: an insertion sort, stable as the radix passes are (so the same
+        # permutation) but without their histograms of 2**RADIX_BITS counters
+        for i in range(1, n):
+            k = keys[i]
+            v = order[i]
+            j = i - 1
+            while j >= 0 and keys[j] > k:
+                keys[j + 1] = keys[j]
+                order[j + 1] = order[j]
+                j -= 1
+            keys[j + 1] = k
+            order[j + 1] = v
+        return order
     k_in, order = radix_sort_pairs(keys, order, bits, k_out, o_out)
     if k_in is not keys:
         for i in range(n):

@@ -66,8 +66,12 @@ def _assemble(cls, I, pts, seg, keep_rows, repeated, hole_pts, region_rows, conv
     reg.crossing_segments(bends, n, intersections)
     # (vertices refinement put inside the domain belong to no segment: marker 0)
     on_seg = intersections[:, 0]
-    vertex_markers = np.concatenate([vmark, np.where(on_seg >= 0, smark[on_seg], 0)]) \
-        if N > n else vmark
+    vertex_markers = vmark
+    if N > n:
+        vertex_markers = np.empty(N, dtype=np.int32)
+        vertex_markers[:n] = vmark
+        vertex_markers[n:] = smark[on_seg]
+        vertex_markers[n:][on_seg < 0] = 0
     vertex_attributes = vattr
     if N > n and vattr.shape[1]:
         # on a segment: linear along its input ends; refinement's vertices are filled in

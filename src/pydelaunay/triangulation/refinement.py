@@ -302,7 +302,7 @@ def refine_domain(I, classified, min_angle, max_area, max_steiner, snap, nsize,
     code[state == 1] = 0
     bound = np.full(area_c.size + 1, np.inf)
     glob = np.inf if max_area is None else float(max_area)
-    bound[1:] = np.fmin(np.where(np.isnan(area_c), np.inf, area_c), glob)
+    bound[1:] = np.fmin(area_c, glob)     # (fmin passes over a NaN: no region bound)
     bound[1] = glob
     if max_steiner is None and ((min_angle or 0) > 34 or unsuitable is not None):
         max_steiner = default_max_steiner(nsize)

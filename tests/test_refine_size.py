@@ -89,6 +89,17 @@ def test_centroid_insertion_meets_the_area_bound():
     assert areas(m).max() <= 0.01
 
 
+def test_centroid_insertion_with_an_angle_bound_stops_at_the_default_budget():
+    # centroids give no angle guarantee: on the square at 30 degrees they shrink triangles
+    # for ever (this ran out of memory before the budget applied to them)
+    with pytest.warns(pd.DomainWarning, match="default Steiner budget of 108,000 new"):
+        m = pd.triangulate(SQUARE, RING, min_angle=30, max_area=0.01, insertion="centroid")
+    assert m.stats["refine_stopped_by_budget"]
+    assert m.steiner.size == 108_000
+    assert 0 < m.stats["refine_bad_left"] < m.triangles.shape[0]
+    m.check()
+
+
 def test_unknown_insertion_is_refused():
     with pytest.raises(ValueError, match="insertion must be one of"):
         pd.triangulate(SQUARE, RING, min_angle=20, insertion="grid-ish")

@@ -146,7 +146,8 @@ def test_unsuitable_that_never_passes_stops_at_the_default_budget():
                            unsuitable=lambda c, a: np.ones(len(a), dtype=bool))
     assert m.stats["refine_stopped_by_budget"]
     assert 3 < m.points.shape[0] <= 3 + default_max_steiner(3 + 3)
-    assert any("stopped by max_steiner" in str(w.message) for w in caught)
+    assert any(f"default Steiner budget of {default_max_steiner(3 + 3):,}" in str(w.message)
+               for w in caught)
 
 
 # -- YY: split_segments=False ---------------------------------------------------------------

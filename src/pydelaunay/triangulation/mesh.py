@@ -16,7 +16,7 @@ from .mesh_check import _MeshChecks
 from .mesh_input import (_check_refinable_extent, _float_table, _int_table, _segments,
                          _with_hull_segments)
 from .points import Triangulation, _workers, as_points
-from .refinement import refine_domain, refinement_args
+from .refinement import default_max_steiner, refine_domain, refinement_args
 
 __all__ = ["Mesh", "triangulate", "DomainWarning"]
 
@@ -161,6 +161,14 @@ def _with_workers(f):
     return run
 
 
+def _budget_reason(max_steiner, nsize):
+    """Why the warning of a refinement stopped by its Steiner budget says it stopped."""
+    if max_steiner is not None:
+        return "stopped by max_steiner"
+    return (f"stopped by the default Steiner budget of {default_max_steiner(nsize):,} new "
+            f"vertices (give max_steiner to change it)")
+
+
 @_with_workers
 def triangulate(vertices, segments=None, holes=None, regions=None, *, convex_hull=False,
                 conforming=False, fill=None, vertex_markers=None, segment_markers=None,
@@ -251,7 +259,8 @@ def triangulate(vertices, segments=None, holes=None, regions=None, *, convex_hul
         shortest edge's bisector, no farther than makes a triangle that just meets the
         angle bound; fewer vertices for the same bound), the circumcentre (Ruppert's and
         Chew's algorithms), or the centroid (for comparison: no guarantee that the angle
-        bound is reached; ``max_steiner`` stops it), or ``"grid"``: the interior is
+        bound is reached; with ``min_angle`` and without ``max_steiner`` it gets the
+        default budget described under ``unsuitable``), or ``"grid"``: the interior is
         first seeded with an equilateral lattice (spacing from a constant ``size`` or from
         ``max_area``: the equilateral triangle of 96 % of it; points within half a spacing of
         a segment or vertex left out), then refined with off-centres, so the bounds hold as
@@ -441,7 +450,8 @@ def triangulate(vertices, segments=None, holes=None, regions=None, *, convex_hul
                           DomainWarning, stacklevel=2)
         mesh.stats["refine_bad_left"] = int(refined.size)
         if refined.size:
-            why = "stopped by max_steiner" if mesh.stats["refine_stopped_by_budget"] else \
+            why = _budget_reason(max_steiner, n + nseg_in) \
+                if mesh.stats["refine_stopped_by_budget"] else \
                 "left triangles it could not refine (a centre outside the domain or on a " \
                 "vertex, or a split that would chase a small input angle into its corner)"
             warnings.warn(f"refinement {why}: {refined.size} triangle(s) still miss the "

@@ -28,10 +28,18 @@ MAX_ROUNDS = 40         # size-field rounds; each usually halves the largest exc
 
 
 def default_max_steiner(nsize):
-    """The Steiner budget when none is given but one is needed (an angle bound above 34
-    degrees, an ``unsuitable`` test that may never be satisfied), for ``nsize`` input
-    vertices and segments."""
+    """The Steiner budget when none is given but one is needed (see :func:`needs_budget`),
+    for ``nsize`` input vertices and segments."""
     return 1000 * nsize + 100000
+
+
+def needs_budget(min_angle, insertion, unsuitable):
+    """Whether refinement may never stop without a Steiner budget: an angle bound above 34
+    degrees, an angle bound with centroids (which give no angle guarantee: on the unit
+    square at 30 degrees they shrink triangles until memory runs out), or an
+    ``unsuitable`` test that may never be satisfied."""
+    angle = min_angle or 0
+    return angle > 34 or (insertion == "centroid" and angle > 0) or unsuitable is not None
 
 
 def _unsuitable_of(unsuitable, corners, area):
@@ -304,7 +312,7 @@ def refine_domain(I, classified, min_angle, max_area, max_steiner, snap, nsize,
     glob = np.inf if max_area is None else float(max_area)
     bound[1:] = np.fmin(area_c, glob)     # (fmin passes over a NaN: no region bound)
     bound[1] = glob
-    if max_steiner is None and ((min_angle or 0) > 34 or unsuitable is not None):
+    if max_steiner is None and needs_budget(min_angle, insertion, unsuitable):
         max_steiner = default_max_steiner(nsize)
     field = SizeField(size) if size is not None else None
     rounds = None

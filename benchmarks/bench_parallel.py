@@ -11,8 +11,11 @@ repeat runs, interleaved:
 * ``triangle``: ``triangle.triangulate({"vertices": pts}, "Q")`` (Shewchuk's divide and
   conquer), when the ``triangle`` package is installed.
 
-Medians of ``--repeat`` runs after a warm-up (JIT compiled) and ratios from the same run: the
-speedup workers=1 / workers=2 (issue: >= 1.6 at 1e6) and workers=2 / Triangle (issue: <= 0.25).
+Medians of ``--repeat`` rounds after a warm-up (JIT compiled; each round in its own random
+order, seeded, so that no row always follows the same one) and ratios from the same run: the
+speedup workers=1 / workers=2 (issue: >= 1.6 at 1e6; also the median of each round's own
+ratio, which a slow spell of the machine spanning a round does not move) and workers=2 /
+Triangle (issue: <= 0.25).
 The CPU column is the median process CPU time (all threads) of the same calls: on a loaded
 machine a CPU time near the wall time for workers=2 means the two threads did not get two
 cores. ``--phases`` prints the time of each step of the two-threaded build once per n.
@@ -98,8 +101,13 @@ def bench(kind, n, repeat, impls):
     pts = as_points(inputs.make(kind, n))
     wall = {name: [] for name in impls}
     cpu = {name: [] for name in impls}
+    shuffle = np.random.default_rng(7)
     for _ in range(repeat):
-        for name, fn in impls.items():
+        # each round in its own order, so that no row always follows the same one (in a fixed
+        # order, workers=2, timed right after workers=1, was slower than default in every run,
+        # though both run the same code)
+        for name in shuffle.permutation(list(impls)):
+            fn = impls[name]
             gc.collect()
             c = time.process_time()
             t = time.perf_counter()
@@ -107,8 +115,11 @@ def bench(kind, n, repeat, impls):
             wall[name].append(time.perf_counter() - t)
             cpu[name].append(time.process_time() - c)
             del out
+    # the ratio within each round (the calls of a round run seconds apart, so a slow spell of
+    # the machine that spans a round cancels out), its median over the rounds
+    rounds = statistics.median(a / b for a, b in zip(wall["workers=1"], wall["workers=2"]))
     return pts, ({k: statistics.median(v) for k, v in wall.items()},
-                 {k: statistics.median(v) for k, v in cpu.items()})
+                 {k: statistics.median(v) for k, v in cpu.items()}, rounds)
 
 
 def main(argv=None):
@@ -131,7 +142,7 @@ def main(argv=None):
         fn(warm)
     failed = not ok
     for n in map(int, args.sizes):
-        pts, (wall, cpu) = bench(args.kind, n, args.repeat, impls)
+        pts, (wall, cpu, rounds) = bench(args.kind, n, args.repeat, impls)
         if not same_arrays(pts):
             print(f"n = {n}: workers=1 and workers=2 differ")
             failed = True
@@ -139,7 +150,8 @@ def main(argv=None):
         print(f"{'':14}{'wall':>8}{'cpu':>8}")
         for name in impls:
             print(f"{name:14}{wall[name]:8.3f}{cpu[name]:8.3f}")
-        print(f"speedup workers=1 / workers=2: {wall['workers=1'] / wall['workers=2']:.2f}x")
+        print(f"speedup workers=1 / workers=2: {wall['workers=1'] / wall['workers=2']:.2f}x "
+              f"(median of the rounds' own ratios: {rounds:.2f}x)")
         if "triangle" in wall:
             for name in ("workers=2", "default", "incremental"):
                 print(f"{name} / Triangle: {wall[name] / wall['triangle']:.3f}")

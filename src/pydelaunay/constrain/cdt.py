@@ -155,8 +155,7 @@ def triangulate_vertices(points, nseg=0, workers=None):
     capv = n + max(16, nseg // 16)
     # (the thread count is resolved only for an input large enough to split: reading the
     # number of cores costs a small call several microseconds)
-    if n >= max(PARALLEL_MIN, 4) and _workers(workers) > 1:
-        workers = _workers(workers)
+    if n >= max(PARALLEL_MIN, 4) and (workers := _workers(workers)) > 1:
         got = build_split_internal(points, capv, workers)
         if got is not None:
             return Internal(OK, n, got["pts"], n, got["tv"], got["tn"], got["tc"], got["vt"],

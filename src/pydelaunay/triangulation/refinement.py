@@ -336,12 +336,9 @@ def refine_domain(I, classified, min_angle, max_area, max_steiner, snap, nsize,
         if progress is not None:
             progress({"vertices": I.nv - nv0, "round": done_rounds,
                       "expected": I.nv - nv0})
-        if not total:
-            total = dict(stats)     # (the first round: what the loop below would give)
-        else:
-            for k, v in stats.items():
-                total[k] = (total.get(k, 0) + v) if not isinstance(v, bool) else \
-                    (total.get(k, False) or v)
+        for k, v in stats.items():
+            total[k] = (total.get(k, 0) + v) if not isinstance(v, bool) else \
+                (total.get(k, False) or v)
         if rounds is None or stats["refine_stopped_by_budget"]:
             break
         new = rounds.retable(code, first=False, left=left)

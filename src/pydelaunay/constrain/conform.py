@@ -199,7 +199,7 @@ def _split_inside(pts, tv, tn, tc, vt, c, v, ntri, alive, stack, stats, orient, 
     return ntri + 2 if ok else -(ntri + 2)
 
 
-@njit(cache=True)
+@njit(cache=True, _nrt=False)
 def _queue_star(tv, tn, tc, vt, v, qa, qb, nq, budget):
     """Queue every constrained edge of a triangle around ``v``: its two halves and the
     constrained edges opposite it, whose apex ``v`` now is."""
@@ -346,7 +346,10 @@ def conform(pts, nv, tv, tn, tc, vt, ntri, qa, qb, nq, center, alive, bend_v, be
     return OK, nv, ntri, nq, nbend
 
 
-@njit(cache=True)
+# (compiled without the reference-counting runtime, as refinement's kernel: the kernel
+# allocates nothing, and with it every array view paid an atomic increment and decrement;
+# on a small domain refined near a small input angle they were a quarter of the time)
+@njit(cache=True, _nrt=False)
 def conform_ordinary(pts, nv, tv, tn, tc, vt, ntri, qa, qb, nq, center, alive, bend_v, bend_s,
                      nbend, stack, stats, max_new, flush, snap, keep_boundary):
     """:func:`conform` with the predicates for ordinary coordinates."""
@@ -355,7 +358,7 @@ def conform_ordinary(pts, nv, tv, tn, tc, vt, ntri, qa, qb, nq, center, alive, b
                    _incircle_ordinary)
 
 
-@njit(cache=True)
+@njit(cache=True, _nrt=False)
 def conform_any(pts, nv, tv, tn, tc, vt, ntri, qa, qb, nq, center, alive, bend_v, bend_s,
                 nbend, stack, stats, max_new, flush, snap, keep_boundary):
     """:func:`conform` with the predicates for any finite coordinates."""

@@ -37,6 +37,17 @@ def _meshing():
     for how in ("offcenter", "circumcenter", "centroid", "grid"):
         yield lambda how=how: pd.triangulate(SQUARE, RING, min_angle=30, max_area=0.01,
                                              insertion=how)
+
+    def python_driver():
+        # (small calls run in one compiled call, triangulation/mesh_small.py; the tests
+        # compare it with the Python driver's kernels)
+        from pydelaunay.triangulation import mesh as mesh_module
+        mesh_module.SMALL_CALLS = False
+        try:
+            pd.triangulate(SQUARE, RING, min_angle=30, max_area=0.01)
+        finally:
+            mesh_module.SMALL_CALLS = True
+    yield python_driver
     for scale in (1.0, 1e-300, 1e300):
         yield lambda s=scale: pd.triangulate(pts * s, segs)
     yield lambda: pd.triangulate(pts, segs, min_angle=25, conforming=True)

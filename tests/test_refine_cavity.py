@@ -93,7 +93,46 @@ def test_queue_reuses_popped_entries_and_compacts_stale_ones():
     assert got == [0, 2]
 
 
+def test_queue_group_counts_find_the_worst_bucket_as_a_walk_over_every_bucket_does():
+    """Pushes, pops and compactions in buckets far apart (so that the walk down crosses
+    empty groups), against a model: the worst non-empty bucket first, oldest first within
+    it, stale entries dropped by a compaction."""
+    rng = np.random.default_rng(3)
+    qent, qhead = Q.new_queue(4096)
+    tv = rng.integers(0, 1000, 4 * 50).astype(np.int32)
+    model = {}                  # bucket -> [(serial, slot, remembered vertices)]
+    nh = 0
+    for step in range(3000):
+        r = rng.random()
+        if nh and r < 0.4:
+            nh, bucket, slot, a, b, c = Q.queue_pop(qent, qhead, nh)
+            top = max(k for k, v in model.items() if v)
+            _, t, abc = model[top].pop(0)
+            assert bucket == top and (slot, a, b, c) == (t,) + abc
+        elif r < 0.42:
+            tv[4 * int(rng.integers(50)) + int(rng.integers(3))] += 1     # stale entries
+            nh = Q.queue_compact(tv, qent, qhead, nh)
+            for k in model:
+                model[k] = [e for e in model[k] if e[2] == tuple(tv[4 * e[1]:4 * e[1] + 3])]
+        else:
+            bucket = int(rng.choice([0, 3, 63, 64, 65, 700, 1023, 1024, 1500, 4095]))
+            t = int(rng.integers(50))
+            abc = tuple(int(x) for x in tv[4 * t:4 * t + 3])
+            nh = Q.queue_push(qent, qhead, nh, bucket, t, *abc)
+            model.setdefault(bucket, []).append((step, t, abc))
+        if step % 50 == 0:
+            held = np.zeros(Q.QHEAD_SIZE - Q.COUNTS, dtype=np.int64)
+            for k, v in model.items():
+                held[k // Q.GROUP] += len(v)
+            assert np.array_equal(qhead[Q.COUNTS:Q.QHEAD_SIZE], held)
+    assert nh == sum(len(v) for v in model.values()) > 0
+
+
 def test_a_small_refinement_is_one_kernel_call(monkeypatch):
+    # (the Python driver's kernel calls: a small call normally runs in one compiled call,
+    # test_small_path.py)
+    from pydelaunay.triangulation import mesh as mesh_module
+    monkeypatch.setattr(mesh_module, "SMALL_CALLS", False)
     calls = []
     for name in ("refine_ordinary", "refine_any"):
         kernel = getattr(ruppert, name)

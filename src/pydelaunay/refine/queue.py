@@ -26,8 +26,15 @@ popped (as in Triangle).
 
 Layout: ``qent`` holds entries of ``ENTRY`` int32 (slot, three vertices, next in its list);
 ``qhead`` holds the ``NBUCKETS`` list heads, the ``NBUCKETS`` tails, then the highest
-bucket that may be non-empty, the free list and the first never-used entry. An empty list
-or the end of a list is -1.
+bucket that may be non-empty, the free list and the first never-used entry, then the
+number of entries in each group of ``GROUP`` consecutive buckets. An empty list or the end
+of a list is -1.
+
+The group counts let a pop find the worst non-empty bucket below the last one emptied in a
+few dozen steps instead of one per bucket: on a small mesh the entries are few and far
+apart (a triangle bad by its angle, in a bucket above ``RATIO_BASE``, then the ones too
+large, a thousand buckets below), and the walk down over the empty buckets cost a
+microsecond or two a pop, more than the insertion it served.
 """
 import math
 
@@ -40,12 +47,17 @@ ENTRY = 5
 TOP = 2 * NBUCKETS          # qhead[TOP]: every bucket above it is empty
 FREE = TOP + 1              # qhead[FREE]: a freed entry (a list through ``next``), or -1
 BUMP = TOP + 2              # qhead[BUMP]: entries at or after it were never used
+GROUP_SHIFT = 6
+GROUP = 1 << GROUP_SHIFT    # buckets per group
+COUNTS = TOP + 3            # qhead[COUNTS + g]: entries in buckets g GROUP .. (g + 1) GROUP - 1
+QHEAD_SIZE = COUNTS + NBUCKETS // GROUP
 
 
 def new_queue(capacity):
     """An empty queue with room for ``capacity`` entries: ``(qent, qhead)``."""
-    qhead = np.full(2 * NBUCKETS + 3, -1, dtype=np.int32)
+    qhead = np.full(QHEAD_SIZE, -1, dtype=np.int32)
     qhead[BUMP] = 0
+    qhead[COUNTS:] = 0
     return np.empty(ENTRY * capacity, dtype=np.int32), qhead
 
 
@@ -103,6 +115,7 @@ def queue_push(qent, qhead, nh, bucket, slot, a, b, c):
     else:
         qhead[bucket] = e
     qhead[NBUCKETS + bucket] = e
+    qhead[COUNTS + (bucket >> GROUP_SHIFT)] += 1
     if bucket > qhead[TOP]:
         qhead[TOP] = bucket
     return nh + 1
@@ -113,9 +126,18 @@ def queue_pop(qent, qhead, nh):
     """Remove the oldest entry of the worst non-empty bucket (``nh > 0``), returning
     ``(nh, bucket, slot, a, b, c)``."""
     top = qhead[TOP]
-    while qhead[top] < 0:
-        top -= 1
+    if qhead[top] < 0:
+        # the highest group with an entry (every bucket above ``top`` is empty), then its
+        # highest bucket with one
+        g = top >> GROUP_SHIFT
+        while qhead[COUNTS + g] == 0:
+            g -= 1
+        if g < top >> GROUP_SHIFT:
+            top = (g << GROUP_SHIFT) + GROUP - 1
+        while qhead[top] < 0:
+            top -= 1
     qhead[TOP] = top
+    qhead[COUNTS + (top >> GROUP_SHIFT)] -= 1
     e = qhead[top]
     nxt_ = qent[ENTRY * e + 4]
     qhead[top] = nxt_
@@ -147,6 +169,7 @@ def queue_compact(tv, qent, qhead, nh):
                     qhead[bucket] = nxt_
                 qent[ENTRY * e + 4] = qhead[FREE]
                 qhead[FREE] = e
+                qhead[COUNTS + (bucket >> GROUP_SHIFT)] -= 1
                 nh -= 1
             e = nxt_
         qhead[NBUCKETS + bucket] = prev

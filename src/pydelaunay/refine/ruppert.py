@@ -83,6 +83,21 @@ def _subsegment_queue(tv, tn, tc, ntri, nv, capv, center):
     return qa, qb, nq
 
 
+def refine_stats(cstats, rstats, parts_deferred):
+    """The counters of a refinement (``stats``) from the kernel's ``cstats`` and ``rstats``
+    (``parts_deferred``: -1 when refined in one part), but for
+    ``refine_stopped_by_budget``."""
+    stats = dict(zip(CONFORM_STATS, cstats.tolist()))
+    stats.update(zip(STAT_NAMES, rstats.tolist()))
+    del stats["refine_token"]
+    # (summed over a size field's rounds)
+    stats["refine_parts"] = int(parts_deferred >= 0)
+    stats["refine_parts_deferred"] = max(int(parts_deferred), 0)
+    stats["refine_small_input_angles"] = int(rstats[R_QUEUE])
+    stats["refine_below_floor"] = int(rstats[R_QUEUE + 1])
+    return stats
+
+
 def refine_mesh(I, code, area_bound, min_angle=0.0, max_steiner=None, snap=SNAP,
                 floor=0.0, insertion="offcenter", progress=None, split_boundary=True,
                 split_segments=True):
@@ -243,14 +258,7 @@ def refine_mesh(I, code, area_bound, min_angle=0.0, max_steiner=None, snap=SNAP,
         size = max(queue_capacity(qent), 2 * capt + 2 * RESERVE, 2 * nh + 2 * RESERVE)
         if size > queue_capacity(qent):
             qent = grow_queue(qent, size)
-    stats = dict(zip(CONFORM_STATS, cstats.tolist()))
-    stats.update(zip(STAT_NAMES, rstats.tolist()))
-    del stats["refine_token"]
-    # (summed over a size field's rounds)
-    stats["refine_parts"] = int(parts_deferred >= 0)
-    stats["refine_parts_deferred"] = max(int(parts_deferred), 0)
-    stats["refine_small_input_angles"] = int(qstats[0])
-    stats["refine_below_floor"] = int(qstats[1])
+    stats = refine_stats(cstats, rstats, parts_deferred)
     left = np.empty(ntri, dtype=np.int64)
     # every bad triangle left, whatever stopped it (the budget, or a centre that could not
     # be inserted: counted above), so that the caller can report them; none when the queue

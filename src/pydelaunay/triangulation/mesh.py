@@ -13,12 +13,17 @@ from .conformity import stay_conforming
 from .domain import DomainWarning, _centroid, _classify
 from .mesh_assemble import _assemble
 from .mesh_check import _MeshChecks
-from .mesh_input import (_check_refinable_extent, _float_table, _int_table, _segments,
+from .mesh_small import qualifies, small_triangulate
+from .mesh_input import (_check_refinable_extent, _int_table, _segments, _tables,
                          _with_hull_segments)
 from .points import Triangulation, _workers, as_points
 from .refinement import default_max_steiner, refine_domain, refinement_args
 
 __all__ = ["Mesh", "triangulate", "DomainWarning"]
+
+# small plain calls in one compiled call (mesh_small.py; False: always the Python driver,
+# which gives the same result)
+SMALL_CALLS = True
 
 
 class Mesh(_MeshChecks, Triangulation):
@@ -354,19 +359,32 @@ def triangulate(vertices, segments=None, holes=None, regions=None, *, convex_hul
     pts = as_points(vertices, "vertices")
     n = pts.shape[0]
     nseg = 0 if segments is None else len(segments)
+    if SMALL_CALLS and qualifies(n, nseg, conforming, fill, boundary_count, vertex_attributes,
+                                 size, grading, unsuitable, insertion, progress,
+                                 _triangle_bounds, min_angle):
+        # one compiled call (mesh_small.py); None where the Python driver must run
+        try:
+            refining = refinement_args(min_angle, max_area, max_steiner, conforming, size,
+                                       grading, insertion, unsuitable)
+        except (ValueError, TypeError):
+            refining = None     # (the driver below raises, in its order)
+        got = None if refining is None else small_triangulate(
+            Mesh, pts, segments, holes, regions, vertex_markers, segment_markers,
+            convex_hull, snap, refining, min_angle, max_area, max_steiner, insertion,
+            split_boundary, split_segments)
+        if got is not None:
+            mesh, nbad, first_bad, nsize = got
+            _finish(mesh, False, snap, quadratic, refining, min_angle, max_area, insertion,
+                    None, None, None, False, nbad, first_bad, max_steiner, nsize)
+            return mesh
     internal = triangulate_vertices(pts, nseg)
     if internal.status in (SINGLE_POINT, ALL_COLLINEAR):
         raise ValueError("the vertices are all collinear (or coincide): no triangle exists")
     if internal.status != OK:
         raise RuntimeError(f"internal error: status {internal.status}")
     seg = _segments(segments, pts, internal.dup_rows)
-    hole_pts = _float_table(holes, "holes", (2,))
-    region_rows = _float_table(regions, "regions", (3, 4))
-    vmark = np.zeros(n, dtype=np.int32) if vertex_markers is None else \
-        _int_table(vertex_markers, "vertex_markers", 1, rows=n)[:, 0].astype(np.int32)
-    smark = np.ones(seg.shape[0], dtype=np.int32) if segment_markers is None else \
-        _int_table(segment_markers, "segment_markers", 1, rows=seg.shape[0])[:, 0] \
-        .astype(np.int32)
+    hole_pts, region_rows, vmark, smark = _tables(holes, regions, vertex_markers,
+                                                  segment_markers, n, seg.shape[0])
     vattr = np.empty((n, 0)) if vertex_attributes is None else \
         np.asarray(vertex_attributes, dtype=np.float64).reshape(n, -1)
     refining = refinement_args(min_angle, max_area, max_steiner, conforming, size, grading,
@@ -398,6 +416,7 @@ def triangulate(vertices, segments=None, holes=None, regions=None, *, convex_hul
         make_conforming(internal, snap=snap, alive=state != 1,
                         keep_boundary=0 if split_boundary else (1 if split_segments else 2))
     refined = None
+    exhausted = False
     # the unrefined triangulation, to interpolate attributes at refinement's vertices
     unrefined = Snapshot(internal) if refining and vattr.shape[1] else None
     if refining:
@@ -426,6 +445,27 @@ def triangulate(vertices, segments=None, holes=None, regions=None, *, convex_hul
         added = np.arange(unrefined.nv, internal.nv)
         mesh.vertex_attributes[added] = unrefined.interpolate(
             internal.labels, mesh.vertex_attributes, mesh.points[added])
+    first_bad = _centroid(internal, refined[0]) if refining and refined.size else None
+    _finish(mesh, conforming, snap, quadratic, refining, min_angle, max_area, insertion,
+            grading, size, getattr(internal, "graded_features", None), exhausted,
+            0 if refined is None else int(refined.size), first_bad, max_steiner,
+            n + nseg_in)
+    if conforming and internal.unsplit.size:
+        u = mesh.vertex_map[internal.labels[internal.unsplit]]
+        mesh.unsplit_subsegments = u.astype(np.int32)
+        a, b = mesh.points[u[0, 0]], mesh.points[u[0, 1]]
+        warnings.warn(f"conforming Delaunay: {len(u)} subsegment(s) "
+                      f"{internal.unsplit_why} stay encroached, the first from {tuple(a)} to "
+                      f"{tuple(b)}; the mesh is only constrained Delaunay across them "
+                      "(mesh.unsplit_subsegments)", DomainWarning, stacklevel=2)
+    return mesh
+
+
+def _finish(mesh, conforming, snap, quadratic, refining, min_angle, max_area, insertion,
+            grading, size, graded_features, exhausted, nbad, first_bad, max_steiner, nsize):
+    """What both drivers (the Python one and ``mesh_small``'s) add to the assembled mesh:
+    the switches, quadratic nodes, the refinement's attributes and its warnings (``nbad``
+    triangles left, the first near ``first_bad``)."""
     mesh.conforming = bool(conforming)
     mesh.snap = float(snap)
     if quadratic:
@@ -439,30 +479,22 @@ def triangulate(vertices, segments=None, holes=None, regions=None, *, convex_hul
         mesh.max_area = float(max_area) if max_area is not None else None
         mesh.insertion = insertion
         mesh.grading = None if grading is None else float(grading)
-        mesh.graded_features = getattr(internal, "graded_features", None)
+        mesh.graded_features = graded_features
         if size is not None:
             from .refinement import SizeField
             mesh.size = SizeField(size)
         mesh.stats["refine_size_rounds_exhausted"] = bool(exhausted)
+        # (stacklevel: the caller of triangulate, past _with_workers's wrapper)
         if exhausted:
             warnings.warn(f"refinement: the size field still asks for smaller triangles "
                           f"after {mesh.stats['refine_rounds']} rounds; stopped there",
-                          DomainWarning, stacklevel=2)
-        mesh.stats["refine_bad_left"] = int(refined.size)
-        if refined.size:
-            why = _budget_reason(max_steiner, n + nseg_in) \
+                          DomainWarning, stacklevel=4)
+        mesh.stats["refine_bad_left"] = nbad
+        if nbad:
+            why = _budget_reason(max_steiner, nsize) \
                 if mesh.stats["refine_stopped_by_budget"] else \
                 "left triangles it could not refine (a centre outside the domain or on a " \
                 "vertex, or a split that would chase a small input angle into its corner)"
-            warnings.warn(f"refinement {why}: {refined.size} triangle(s) still miss the "
-                          f"angle or area bound, the first near "
-                          f"{_centroid(internal, refined[0])}", DomainWarning, stacklevel=2)
-    if conforming and internal.unsplit.size:
-        u = mesh.vertex_map[internal.labels[internal.unsplit]]
-        mesh.unsplit_subsegments = u.astype(np.int32)
-        a, b = mesh.points[u[0, 0]], mesh.points[u[0, 1]]
-        warnings.warn(f"conforming Delaunay: {len(u)} subsegment(s) "
-                      f"{internal.unsplit_why} stay encroached, the first from {tuple(a)} to "
-                      f"{tuple(b)}; the mesh is only constrained Delaunay across them "
-                      "(mesh.unsplit_subsegments)", DomainWarning, stacklevel=2)
-    return mesh
+            warnings.warn(f"refinement {why}: {nbad} triangle(s) still miss the "
+                          f"angle or area bound, the first near {first_bad}",
+                          DomainWarning, stacklevel=4)

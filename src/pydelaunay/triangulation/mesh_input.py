@@ -63,6 +63,18 @@ def _segments(segments, points, dup_rows):
     return seg
 
 
+def _tables(holes, regions, vertex_markers, segment_markers, n, nseg):
+    """The validated hole seeds, regions, vertex markers (``n``) and segment markers
+    (``nseg``; default 1)."""
+    hole_pts = _float_table(holes, "holes", (2,))
+    region_rows = _float_table(regions, "regions", (3, 4))
+    vmark = np.zeros(n, dtype=np.int32) if vertex_markers is None else \
+        _int_table(vertex_markers, "vertex_markers", 1, rows=n)[:, 0].astype(np.int32)
+    smark = np.ones(nseg, dtype=np.int32) if segment_markers is None else \
+        _int_table(segment_markers, "segment_markers", 1, rows=nseg)[:, 0].astype(np.int32)
+    return hole_pts, region_rows, vmark, smark
+
+
 REFINE_EXTENT = (2.0 ** -300, 2.0 ** 300)
 
 

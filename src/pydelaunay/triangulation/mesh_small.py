@@ -1,0 +1,140 @@
+"""A small plain call of :func:`triangulate` in one compiled call (``refine/small.py``):
+which calls qualify, and the :class:`Mesh` built from the kernel's arrays exactly as
+``mesh_assemble._assemble`` builds it from the Python driver's."""
+import functools
+
+import numpy as np
+
+from ..build.incremental import STAT_NAMES as BUILD_STATS
+from ..constrain.crossing import STAT_NAMES as SEGMENT_STATS
+from ..refine.ruppert import offcenter_constant, ratio_bound, refine_stats
+from ..constrain import cdt, extract
+from ..constrain.conform import STAT_NAMES as CONFORM_STATS
+from ..refine import parts
+from ..refine.kernel import RSTATS_SIZE
+from ..refine.small import HEADER, SEEDS, small_mesh
+from .mesh_input import _int_table, _tables
+from .refinement import default_max_steiner, needs_budget
+
+# the most vertices plus segments of a call taken by the one compiled call, and the most
+# new vertices its area bounds may ask for: beyond them the Python between the kernels is a
+# small share of the time
+SMALL_MAX = 5_000
+SMALL_NEW_VERTICES = 20_000
+
+
+def qualifies(n, nseg, conforming, fill, boundary_count, vertex_attributes, size, grading,
+              unsuitable, insertion, progress, triangle_bounds, min_angle):
+    """Whether a call of ``n`` vertices and ``nseg`` segments with these switches is one
+    ``small_mesh`` handles (an angle above 34 degrees warns on validation, and the warning
+    must not be given twice when the call falls back)."""
+    return (n + nseg <= SMALL_MAX and n < cdt.PARALLEL_MIN and not conforming
+            and fill is None and boundary_count is None and vertex_attributes is None and size is None
+            and grading is None and unsuitable is None and progress is None
+            and triangle_bounds is None and insertion != "grid"
+            and (min_angle is None or min_angle <= 34))
+
+
+def small_triangulate(cls, pts, segments, holes, regions, vertex_markers, segment_markers,
+                      convex_hull, snap, refining, min_angle, max_area, max_steiner,
+                      insertion, split_boundary, split_segments):
+    """The :class:`Mesh` (``cls``) of a qualifying call, the count of bad triangles left,
+    the centroid of the first, and the input's vertices plus segments; or ``None`` where
+    the Python driver must run (it then gives the warnings and errors; every validation
+    error here falls back to it, so that the errors come in its order)."""
+    n = pts.shape[0]
+    try:
+        seg = _int_table(segments if segments is not None else [], "segments", 2).copy()
+        hole_pts, region_rows, vmark, smark = _tables(holes, regions, vertex_markers,
+                                                      segment_markers, n, seg.shape[0])
+    except (ValueError, TypeError):
+        return None
+    nseg_in = seg.shape[0]
+    add_hull = bool(refining and (convex_hull or nseg_in == 0))
+    if nseg_in == 0 and not add_hull:
+        convex_hull = True
+    if region_rows.shape[0]:
+        reg4 = np.full((region_rows.shape[0], 4), np.nan)
+        reg4[:, :region_rows.shape[1]] = region_rows
+    else:
+        reg4 = NO_REGIONS
+    split_boundary = bool(split_boundary and split_segments)
+    angle = float(min_angle or 0.0)
+    if refining and max_steiner is None and needs_budget(min_angle, insertion, None):
+        max_steiner = default_max_steiner(n + nseg_in)
+    params = _params(angle, float(snap), insertion,
+                     0.0 if split_boundary else (1.0 if split_segments else 2.0))
+    counts, ints, floats = small_mesh(
+        pts, seg, smark, vmark, hole_pts, reg4, bool(convex_hull), bool(refining), add_hull,
+        float(snap), np.inf if max_area is None else float(max_area),
+        -1 if max_steiner is None else int(max_steiner), params, SEEDS, REFINE_INDEX,
+        _limits(parts.PARTS_MIN, extract.PARALLEL_MIN, SMALL_NEW_VERTICES))
+    if counts[0]:
+        return None
+    (_, m, k, nh, N, nrep, ns, nb, nleft, stopped, nstats) = counts[:HEADER].tolist()
+    stats = dict(zip(REFINE_KEYS if refining else CDT_KEYS,
+                     counts[HEADER:HEADER + nstats].tolist()))
+    if refining:
+        stats["refine_stopped_by_budget"] = bool(stopped)
+    pieces = counts[HEADER + nstats:]
+    # (views: one reshape per shape, then slices)
+    triangles, neighbors, edge_segment = ints[:9 * m].reshape(3, m, 3)
+    o = 9 * m
+    npairs = k + (N - n) + ns + nb
+    pairs = ints[o:o + 2 * npairs].reshape(npairs, 2)
+    subsegments, intersections = pairs[:k], pairs[k:k + N - n]
+    input_segments, bends = pairs[k + N - n:npairs - nb], pairs[npairs - nb:]
+    o += 2 * npairs
+    origin, segment_markers, hull = ints[o:o + k], ints[o + k:o + 2 * k], \
+        ints[o + 2 * k:o + 2 * k + nh]
+    o += 2 * k + nh
+    vertex_markers, vertex_map, steiner = ints[o:o + N], ints[o + N:o + 2 * N], \
+        ints[o + 2 * N:o + 3 * N - n]
+    repeated = ints[o + 3 * N - n:]
+    points = floats[:2 * N].reshape(N, 2)
+    attr, area = floats[2 * N:2 * N + m], floats[2 * N + m:2 * N + 2 * m]
+    mesh = cls(points, triangles, neighbors, hull, vertex_map, stats,
+               segments=subsegments, segment_markers=segment_markers, segment_origin=origin,
+               edge_segment=edge_segment, vertex_markers=vertex_markers,
+               vertex_attributes=np.empty((n, 0)), triangle_attributes=attr,
+               triangle_max_area=area, steiner=steiner, intersections=intersections,
+               duplicate_segments=repeated, holes=hole_pts.copy(), regions=region_rows,
+               convex_hull=bool(convex_hull), fill=None, input_segments=input_segments,
+               bends=bends, _pieces=pieces)
+    return mesh, nleft, (float(floats[-2]), float(floats[-1])), n + nseg_in
+
+
+# (the small arrays of every call, made once per value: each costs a small call a
+# microsecond or two; the kernel only reads them)
+NO_REGIONS = np.empty((0, 4))
+
+
+@functools.lru_cache(maxsize=64)
+def _params(angle, snap, insertion, split):
+    """The refinement kernel's ``params`` (``refine.ruppert.refine_mesh``'s)."""
+    return np.array([ratio_bound(angle), 0.0, 2.0 ** -180, snap, 0.0,
+                     offcenter_constant(angle) if insertion == "offcenter" else 0.0,
+                     1.0 if insertion == "centroid" else 0.0, split])
+
+
+@functools.lru_cache(maxsize=8)
+def _limits(parts_min, slots, new_vertices):
+    return np.array([parts_min, slots, new_vertices], dtype=np.int64)
+
+
+def _refine_index():
+    """The keys of ``stats`` after a small call without and with refinement, and for the
+    latter where ``small_mesh`` finds each of ``refine_stats``'s values: an index into
+    ``[cstats | rstats | 0 | 1 | stopped]`` (probed with distinct values, so that the order
+    and the choice of counters stay ``refine_stats``'s)."""
+    nc = len(CONFORM_STATS)
+    probe = refine_stats(np.arange(nc) + 10, np.arange(RSTATS_SIZE) + 10 + nc, -1)
+    index = [v - 10 if v >= 10 else nc + RSTATS_SIZE for v in probe.values()]
+    cdt = list(BUILD_STATS) + list(SEGMENT_STATS)
+    keys = list(probe) + ["refine_stopped_by_budget", "refine_rounds"]
+    index += [nc + RSTATS_SIZE + 2, nc + RSTATS_SIZE + 1]
+    return (tuple(cdt + ["triangles_removed"]),
+            tuple(cdt + keys + ["triangles_removed"]), np.array(index, dtype=np.int64))
+
+
+CDT_KEYS, REFINE_KEYS, REFINE_INDEX = _refine_index()

@@ -3,12 +3,14 @@ microseconds to a millisecond each, ours and Triangle's interleaved batch by bat
 
 Cases: ``wedge`` the 1 degree wedge of ``bench_refine.py`` with ``min_angle=30`` and no area
 bound (about 23 triangles; Triangle ``pq30Q``); ``cdt`` the same four vertices and five
-segments without refinement (Triangle ``pQ``); ``delaunay`` 20 random points (Triangle
-``Q``). Prints the median over batches of the mean time per call, ours and Triangle's, and
-their ratio.
+segments without refinement (Triangle ``pQ``); ``square`` the unit square at ``min_angle=30,
+max_area=0.001`` (about 1,300 triangles; ``pq30a0.001Q``); ``delaunay`` 20 random points
+(Triangle ``Q``). Prints the median over batches of the mean time per call, ours and
+Triangle's, and their ratio; ``--python-driver`` also times our calls with the one compiled
+call of small calls turned off (``triangulation/mesh_small.py``), in the same rounds.
 
     python benchmarks/bench_small.py
-    python benchmarks/bench_small.py --batches 30 --calls 500
+    python benchmarks/bench_small.py --batches 30 --calls 500 --python-driver
 """
 import argparse
 import pathlib
@@ -32,6 +34,9 @@ def cases():
            lambda: bench_refine.run_triangle(d, 30, None))
     yield ("wedge cdt", lambda: pydelaunay.triangulate(d["vertices"], d["segments"]),
            lambda: _triangle({"vertices": d["vertices"], "segments": d["segments"]}, "pQ"))
+    sq = bench_refine.square()
+    yield ("square q30 a1e-3", lambda: bench_refine.run_ours(sq, 30, 1e-3),
+           lambda: bench_refine.run_triangle(sq, 30, 1e-3))
     yield ("delaunay 20", lambda: pydelaunay.delaunay(pts),
            lambda: _triangle({"vertices": pts}, "Q"))
 
@@ -52,7 +57,10 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--batches", type=int, default=20)
     ap.add_argument("--calls", type=int, default=200, help="calls per batch")
+    ap.add_argument("--python-driver", action="store_true",
+                    help="also time ours without the one compiled call of small calls")
     args = ap.parse_args()
+    from pydelaunay.triangulation import mesh as mesh_module
     import importlib.util
     have_triangle = importlib.util.find_spec("triangle") is not None
     if not have_triangle:
@@ -64,13 +72,19 @@ def main():
             ours()
             if have_triangle:
                 theirs()
-        a, b = [], []
+        a, b, c = [], [], []
         for _ in range(args.batches):
             a.append(_batch(ours, args.calls))
             if have_triangle:
                 b.append(_batch(theirs, args.calls))
+            if args.python_driver:
+                mesh_module.SMALL_CALLS = False
+                c.append(_batch(ours, args.calls))
+                mesh_module.SMALL_CALLS = True
         ta = statistics.median(a) * 1e6
         line = f"{name:16s} pydelaunay {ta:8.1f} us"
+        if c:
+            line += f"   Python driver {statistics.median(c) * 1e6:8.1f} us"
         if b:
             tb = statistics.median(b) * 1e6
             line += f"   Triangle {tb:8.1f} us   ratio {ta / tb:5.2f}"

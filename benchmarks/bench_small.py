@@ -4,7 +4,7 @@ microseconds to a millisecond each, ours and Triangle's interleaved batch by bat
 Cases: ``wedge`` the 1 degree wedge of ``bench_refine.py`` with ``min_angle=30`` and no area
 bound (about 23 triangles; Triangle ``pq30Q``); ``cdt`` the same four vertices and five
 segments without refinement (Triangle ``pQ``); ``square`` the unit square at ``min_angle=30,
-max_area=0.001`` (about 1,300 triangles; ``pq30a0.001Q``); ``delaunay`` 20 random points
+max_area=0.001`` (``pq30a0.001Q``); ``delaunay`` 20 random points
 (Triangle ``Q``). Prints the median over batches of the mean time per call, ours and
 Triangle's, and their ratio; ``--python-driver`` also times our calls with the one compiled
 call of small calls turned off (``triangulation/mesh_small.py``), in the same rounds.

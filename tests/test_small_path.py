@@ -94,6 +94,8 @@ DONE = [
     ("points and a segment, convex hull", (POINTS, [[0, 1]]),
      dict(min_angle=30, convex_hull=True)),
     ("points", (POINTS,), {}),
+    ("300 points at 33 degrees (the arrays grow during refinement)",
+     (np.random.default_rng(2).random((300, 2)),), dict(min_angle=33)),
     ("crossing segments", (np.array([[0, 0], [1, 1], [1, 0], [0, 1], [2, 2], [-1, 2]], float),
                            [[0, 1], [2, 3], [0, 2], [2, 4], [4, 5], [5, 0]]),
      dict(min_angle=20)),

@@ -20,11 +20,13 @@ import warnings
 import numpy as np
 
 from ..refine.ruppert import refine_mesh
-from ..refine.size import (adjacency, area_of_size, graded_sizes, kept_triangles,
-                           triangle_areas)
+from ..refine.size import (graded_sizes, kept_slots, round_bounds, shortest_edges,
+                           triangle_adjacency, triangle_areas)
 
 INSERTIONS = ("offcenter", "circumcenter", "centroid", "grid")   # grid: triangulation/grid.py
 MAX_ROUNDS = 40         # size-field rounds; each usually halves the largest excess
+_NONE = np.empty(0)           # no size field or no grading (round_bounds' empty arguments)
+_NO_VERDICTS = np.empty(0, dtype=np.bool_)
 
 
 def default_max_steiner(nsize):
@@ -76,8 +78,7 @@ def graded_vertex_sizes(xy, tri, start, grading):
     """The largest sizes at the vertices ``xy`` below ``start`` that grow by at most
     ``grading - 1`` per unit of distance along the edges of the triangles ``tri``
     (``refine.size.graded_sizes``); refinement's rounds and ``Mesh.check`` both use it."""
-    edges = np.concatenate([tri[:, [0, 1]], tri[:, [1, 2]], tri[:, [2, 0]]])
-    offsets, targets = adjacency(xy.shape[0], edges)
+    offsets, targets = triangle_adjacency(xy.shape[0], np.ascontiguousarray(tri))
     return graded_sizes(np.ascontiguousarray(xy), offsets, targets, start,
                         float(grading) - 1.0)
 
@@ -190,15 +191,7 @@ def _states_of_codes(ncodes):
 def _feature_sizes(I, code):
     """For grading: each vertex of the unrefined domain's shortest edge (the local feature
     size of the input, as far as its triangulation shows it)."""
-    _slots, tri = kept_triangles(I.tv, I.ntri, code)
-    h = np.full(I.nv, np.inf)
-    xy = I.pts[:I.nv]
-    for k in range(3):
-        a, b = tri[:, k], tri[:, (k + 1) % 3]
-        length = np.hypot(*(xy[a] - xy[b]).T)
-        np.minimum.at(h, a, length)
-        np.minimum.at(h, b, length)
-    return h
+    return shortest_edges(I.pts[:I.nv], kept_slots(I.tv, I.ntri, code)[1], I.nv)
 
 
 class _Rounds:
@@ -220,56 +213,35 @@ class _Rounds:
     def retable(self, code, first, left=()):
         """New codes and bound table from the size field on the current mesh; ``None`` when
         no triangle is too large for it (after the first round) except those the last
-        round could not refine (``left``)."""
+        round could not refine (``left``). The first round refines for the static bounds
+        and the angle only: the input's triangles are too large and too thin to sample a
+        size field on. The bounds themselves: ``refine.size.round_bounds``."""
         I = self.I
-        slots, tri = kept_triangles(I.tv, I.ntri, code)
+        slots, tri = kept_slots(I.tv, I.ntri, code)
         xy = I.pts[:I.nv]
         static = self.static[code[slots]]
         if first and self.static_of_triangle is not None:
             static = np.fmin(static, self.static_of_triangle(xy[tri]))
-        want = static.copy()
-        # h: the size at each centroid (the criterion); hi: the largest size sampled on
-        # the triangle (its corners and centroid), an optimistic bound that a triangle
-        # far larger than its samples can trust without being cut finer than the field
-        # asks where it has not been sampled yet
-        # the first round refines for the static bounds and the angle only: the input's
-        # triangles are too large and too thin to sample a size field on
-        h = hi = None
+        hc = at = features = _NONE
         if self.field is not None and not first:
-            h = self.field(xy[tri].mean(axis=1))
-            used = np.unique(tri)
-            at = np.full(I.nv, np.inf)
-            at[used] = self.field(xy[used])
-            hi = np.fmax(h, at[tri].max(axis=1))
+            if self.field.const is not None:
+                hc = np.full(slots.size, self.field.const)
+                at = np.full(I.nv, self.field.const)
+            else:
+                hc = self.field(xy[tri].mean(axis=1))
+                used = np.unique(tri)
+                at = np.full(I.nv, np.inf)
+                at[used] = self.field(xy[used])
         if self.grading is not None and not first:
-            start = np.concatenate([self.features,
-                                    np.full(I.nv - self.features.size, np.inf)])
-            if self.field is not None:
-                start = np.fmin(start, at)
-            hv = graded_vertex_sizes(xy, tri, start, self.grading)
-            hg = hv[tri].mean(axis=1)
-            h = hg if h is None else np.fmin(h, hg)
-            hig = hv[tri].max(axis=1)
-            hi = hig if hi is None else np.fmin(hi, np.fmax(hig, h))
-        area = triangle_areas(xy, tri)
-        if h is not None:
-            want = np.fmin(want, area_of_size(h))
-        big = area > want
-        rejected = None
+            features = self.features
+        rejected = _NO_VERDICTS
         if self.unsuitable is not None:
-            rejected = _unsuitable_of(self.unsuitable, xy[tri], area)
-            big |= rejected
-        if not first and not np.any(big & ~np.isin(slots, left)):
+            rejected = _unsuitable_of(self.unsuitable, xy[tri], triangle_areas(xy, tri))
+        want, more = round_bounds(xy, tri, slots, static, hc, at, features,
+                                  1.0 if self.grading is None else float(self.grading) - 1.0,
+                                  rejected, np.asarray(left, dtype=np.int64), I.ntri)
+        if not first and not more:
             return None
-        if h is not None:
-            # progress either way: the optimistic bound where the triangle exceeds it,
-            # else the criterion itself
-            optimistic = np.fmin(static, area_of_size(hi))
-            want = np.where(big & (area > optimistic), optimistic, want)
-        if rejected is not None:
-            # a triangle the user's test rejects is cut to half its area; the next round
-            # judges the pieces
-            want = np.where(rejected, np.fmin(want, 0.5 * area), want)
         base = self.bound.size
         self.state_of = np.concatenate([self.state_of, self.state_of[code[slots]]])
         self.static = np.concatenate([self.static, static])
@@ -283,7 +255,7 @@ class _Rounds:
         when the budget or the rounds ran out)."""
         if self.unsuitable is None:
             return np.empty(0, dtype=np.int64)
-        slots, tri = kept_triangles(self.I.tv, self.I.ntri, code)
+        slots, tri = kept_slots(self.I.tv, self.I.ntri, code)
         xy = self.I.pts[:self.I.nv]
         rejected = _unsuitable_of(self.unsuitable, xy[tri], triangle_areas(xy, tri))
         return slots[rejected].astype(np.int64)

@@ -15,7 +15,6 @@ integers beyond it. Only the sign of a returned value is meaningful.
 """
 import math
 
-import numpy as np
 from numba import njit
 
 from . import _bignum as bn
@@ -23,6 +22,7 @@ from ._arith import (diff_expansion, expansion_negate, expansion_product, expans
                      expansion_top, is_tiny, two_sum)
 from ._scaling import (ALL_ZERO, BIGNUM, G_MIN_2, M_MAX_2, NOT_FINITE, RESCALE,
                        choose_scale)
+from ._stack import stack_empty
 from .orient2d import ERRBOUND_A, TINY_A, _dyadic, _exact_differences, _stage_b
 
 
@@ -69,7 +69,7 @@ def _expansion(ax, ay, bx, by, cx, cy):
     if acx_t == 0.0 and rx_t == 0.0 and acy_t == 0.0 and ry_t == 0.0:
         # the rounded differences are exact: four products, no arrays
         return _exact_differences(acx, rx, acy, ry)
-    w = np.empty(52)
+    w = stack_empty(52)
     e_acx = w[0:2]
     e_rx = w[2:4]
     e_acy = w[4:6]

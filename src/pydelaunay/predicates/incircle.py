@@ -34,6 +34,7 @@ from ._arith import (binade, cross_expansion, diff_expansion, expansion_negate,
                      is_tiny, pow2, two_product, two_sum)
 from ._scaling import (ALL_ZERO, BIGNUM, G_MIN_4, M_MAX_4, NOT_FINITE, RESCALE,
                        choose_scale)
+from ._stack import stack_empty
 
 _EPS = 2.0 ** -53
 ERRBOUND_A = (10.0 + 96.0 * _EPS) * _EPS
@@ -263,7 +264,7 @@ def _lifted_term(w, o, ux, uy, cross, ncross, out):
 def _exact_differences(adx, ady, bdx, bdy, cdx, cdy):
     """Intermediate stage: exact sign when the six differences are exact doubles (grids,
     exactly cocircular input).  One small buffer, no products of long expansions."""
-    w = np.empty(308)
+    w = stack_empty(308)
     bc = w[0:4]
     ca = w[4:8]
     ab = w[8:12]
@@ -299,7 +300,7 @@ def _expansion(ax, ay, bx, by, cx, cy, dx, dy):
     if t0 == 0.0 and t1 == 0.0 and t2 == 0.0 and t3 == 0.0 and t4 == 0.0 and t5 == 0.0:
         return _exact_differences(h0, h1, h2, h3, h4, h5)
     # Some difference has a tail: each difference becomes a two-component expansion.
-    dif = np.empty(12)
+    dif = stack_empty(12)
     adx = dif[0:2]
     ady = dif[2:4]
     bdx = dif[4:6]

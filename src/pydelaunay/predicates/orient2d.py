@@ -9,7 +9,6 @@ Only the sign of a returned value is meaningful (its magnitude is at most a roug
 """
 import math
 
-import numpy as np
 from numba import njit
 
 from . import _bignum as bn
@@ -17,6 +16,7 @@ from ._arith import (diff_expansion, expansion_negate, expansion_product, expans
                      expansion_top, is_int, is_tiny, two_product, two_sum, binade, pow2)
 from ._scaling import (ALL_ZERO, BIGNUM, G_MIN_2, M_MAX_2, NOT_FINITE, RESCALE,
                        choose_scale)
+from ._stack import stack_empty
 
 _EPS = 2.0 ** -53
 ERRBOUND_A = (3.0 + 16.0 * _EPS) * _EPS
@@ -156,7 +156,7 @@ def _expansion(ax, ay, bx, by, cx, cy):
     if acx_t == 0.0 and bcx_t == 0.0 and acy_t == 0.0 and bcy_t == 0.0:
         # Intermediate stage: the rounded differences are exact, no arrays needed.
         return _exact_differences(acx, bcx, acy, bcy)
-    w = np.empty(52)
+    w = stack_empty(52)
     acx = w[0:2]
     bcx = w[2:4]
     acy = w[4:6]

@@ -20,6 +20,7 @@ from ._arith import (diff_expansion, expansion_negate, expansion_product, expans
                      expansion_top, is_tiny)
 from ._scaling import (ALL_ZERO, BIGNUM, G_MIN_3, M_MAX_3, NOT_FINITE, RESCALE,
                        choose_scale)
+from ._stack import stack_empty
 
 _EPS = 2.0 ** -53
 ERRBOUND_A = (7.0 + 56.0 * _EPS) * _EPS
@@ -97,7 +98,7 @@ def _term(w, m, z, nz, vx, nvx, vy, nvy, ux, nux, uy, nuy, out):
 @njit(cache=True)
 def _expansion(ax, ay, az, bx, by, bz, cx, cy, cz, dx, dy, dz):
     """Exact sign by expansion arithmetic; inputs must lie in the degree-3 safe range."""
-    dif = np.empty(18)
+    dif = stack_empty(18)
     adx = dif[0:2]
     ady = dif[2:4]
     adz = dif[4:6]

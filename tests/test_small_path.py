@@ -68,6 +68,11 @@ def _assert_same(a, b):
             assert list(x.items()) == list(y.items())
         elif key == "size":             # (a SizeField: compared by its constant)
             assert getattr(x, "const", None) == getattr(y, "const", None)
+        elif key == "graded_features":  # (the input's points and feature sizes)
+            assert (x is None) == (y is None), key
+            if x is not None:
+                for u, v in zip(x, y):
+                    assert u.dtype == v.dtype and np.array_equal(u, v), key
         else:
             assert x == y, key
 
@@ -106,6 +111,19 @@ DONE = [
      dict(min_angle=30)),
     ("a repeated segment", (RING, RINGS + [[1, 0]]), dict(min_angle=30)),
     ("a hole that removes the outer band", (RING, RINGS, [[0.5, 0.5]]), dict(min_angle=30)),
+    # a constant size field and grading: the size-field rounds in the compiled call
+    ("a size field", (SQUARE, SIDES), dict(min_angle=30, size=0.2)),
+    ("a size field and a hole, graded", (RING, RINGS, [[1.5, 1.5]]),
+     dict(min_angle=30, size=0.6, grading=1.3)),
+    ("grading alone, a small input angle", (V, S), dict(min_angle=30, grading=1.5)),
+    ("grading alone, no angle", (RING, RINGS), dict(grading=1.2)),
+    ("a size field with regions and an area bound",
+     (RING, RINGS, None, [[1.5, 1.5, 7, 0.01], [0.5, 0.5, 3, np.nan]]),
+     dict(min_angle=25, max_area=0.2, size=0.4)),
+    ("a size field stopped by the budget in a later round", (SQUARE, SIDES),
+     dict(min_angle=30, size=0.05, grading=1.2, max_steiner=25)),
+    ("a size field, circumcentres, -Y", (SQUARE, SIDES),
+     dict(min_angle=28, size=0.15, insertion="circumcenter", split_boundary=False)),
 ]
 # calls it hands to the Python driver, and the step that gives up (0: not tried)
 HANDED = [
@@ -122,7 +140,9 @@ HANDED = [
     ("an angle above 34 degrees", (SQUARE, SIDES),
      dict(min_angle=35, max_area=0.05, max_steiner=50), 0),
     ("conforming", (SQUARE, SIDES), dict(min_angle=30, conforming=True), 0),
-    ("a size field", (SQUARE, SIDES), dict(min_angle=30, size=0.2), 0),
+    ("a size function", (SQUARE, SIDES), dict(min_angle=30, size=lambda x, y: 0.1 + x), 0),
+    ("a size of zero", (SQUARE, SIDES), dict(min_angle=30, size=0.0), 0),
+    ("a size that is not a number", (SQUARE, SIDES), dict(min_angle=30, size=True), 0),
     ("ragged regions", (RING, RINGS, None, [[1.5, 1.5, 7, 0.01], [0.5, 0.5, 3]]), {}, 0),
 ]
 
@@ -178,3 +198,34 @@ def test_the_compiled_call_keeps_the_switches_of_the_large_paths(spy, monkeypatc
     monkeypatch.setattr(cdt, "PARALLEL_MIN", 0)
     _run(True, (SQUARE, SIDES), dict(min_angle=30, max_area=1e-3))
     assert spy == [10, 14]
+
+
+def test_the_size_rounds_running_out_hand_the_call_to_the_python_driver(spy, monkeypatch):
+    """The most size-field rounds is read at each call: where they run out the Python
+    driver reruns the call and gives its warning."""
+    from pydelaunay.triangulation import refinement
+    monkeypatch.setattr(refinement, "MAX_ROUNDS", 1)
+    kw = dict(min_angle=30, size=0.05, grading=1.2)
+    got, got_warnings = _run(True, (RING, RINGS), kw)
+    assert spy == [15]
+    want, want_warnings = _run(False, (RING, RINGS), kw)
+    _assert_same(got, want)
+    assert got_warnings == want_warnings
+    assert any("rounds" in message for _, message in got_warnings)
+    assert got.stats["refine_size_rounds_exhausted"]
+
+
+def test_a_graded_mesh_from_the_compiled_call_meets_its_graded_field(spy):
+    """check() derives the graded field again from the feature sizes the compiled call
+    returned; a mesh refined without the field breaks it (so the check can fail)."""
+    v, s = _wedge(5.0)
+    graded = pd.triangulate(v, s, min_angle=25, size=0.3, grading=1.3)
+    assert spy == [0]
+    graded.check()
+    assert graded.stats["refine_rounds"] >= 2
+    plain = pd.triangulate(v, s, min_angle=25)
+    plain.size, plain.grading = graded.size, graded.grading
+    plain.graded_features = graded.graded_features
+    plain.stats = dict(plain.stats, refine_size_rounds_exhausted=False)
+    with pytest.raises(pd.CheckError, match="size field"):
+        plain.check()

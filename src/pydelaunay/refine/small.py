@@ -38,10 +38,10 @@ from .kernel import (R_BLOCKED, R_COINCIDENT, R_OUTSIDE, R_QUEUE, RESERVE, RSTAT
                      _initial_queue, count_bad, refine_ordinary)
 from .queue import BUMP, COUNTS, ENTRY, QHEAD_SIZE
 from .ruppert import MIN_ROOM, _subsegment_queue
-from .size import area_over_bound
+from .size import area_over_bound, kept_slots, round_bounds, shortest_edges
 
 FALLBACK = 1
-HEADER = 11         # the counts that head the int64 buffer of a result (see ``small_mesh``)
+HEADER = 12         # the counts that head the int64 buffer of a result (see ``small_mesh``)
 # the seeds of the random streams of the Python driver (segments, seeds and refinement)
 SEEDS = np.array([0x9E3779B97F4A7C15, 0x2545F4914F6CDD1D], dtype=np.uint64)
 
@@ -115,6 +115,34 @@ def _pairs_of(a, b, k):
 
 
 @njit(cache=True)
+def _gathered(table, code, slots):
+    """``table[code[slots]]``."""
+    out = np.empty(slots.shape[0])
+    for i in range(slots.shape[0]):
+        out[i] = table[code[slots[i]]]
+    return out
+
+
+@njit(cache=True)
+def _retabled(state_of, static_tab, bound, code, slots, static, want):
+    """``refinement._Rounds.retable``'s new tables: a code of its own for each triangle of
+    ``slots``, with its old code's region state, its ``static`` bound and its new bound
+    ``want``."""
+    base = bound.shape[0]
+    k = slots.shape[0]
+    state2 = _grown(state_of, base + k)
+    static2 = _grown(static_tab, base + k)
+    bound2 = _grown(bound, base + k)
+    code2 = _grown(code, code.shape[0])
+    for i in range(k):
+        state2[base + i] = state_of[code[slots[i]]]
+        static2[base + i] = static[i]
+        bound2[base + i] = want[i]
+        code2[slots[i]] = base + i
+    return state2, static2, bound2, code2
+
+
+@njit(cache=True)
 def _hull_segments(tv, tn, ntri, labels, n, seg, smark):
     """``mesh_input._with_hull_segments`` (the hull's edges not among the segments, marker 1,
     in hull order)."""
@@ -169,21 +197,22 @@ def _seed_ok(pts, tv, tn, tc, ntri, x, y, start, rng):
 
 @njit(cache=True)
 def small_mesh(points, seg, smark, vmark, holes, regions, convex_hull, refining, add_hull, snap,
-               max_area, max_steiner, fparams, seeds, refine_index, limits):
+               max_area, max_steiner, fparams, seeds, refine_index, limits, size, slope):
     """The Python driver's result for a small plain call in three buffers ``(counts, ints,
     floats)``; ``counts[0]`` is ``FALLBACK`` where the Python driver must run (see the module
     header), else 0.
 
     ``counts``: ``HEADER`` counts (status, triangles, subsegments, hull vertices, vertices,
     repeated segments, segments, bends, bad triangles left, stopped by the budget, values
-    of ``stats``), the values of ``stats`` (the counters of the build, of the segments,
+    of ``stats``, feature sizes), the values of ``stats`` (the counters of the build, of the segments,
     with refinement ``refine_stats``'s, gathered by ``refine_index``, then the triangles
     removed), then each segment's pieces. ``ints``: the triangles, neighbours and edge
     segments (3 per triangle each), the pairs (the subsegments, the intersections of each
     added vertex, the segments, the bends), the subsegments' segments and their markers,
     the hull, the vertex markers, the vertex map, the added vertices, the repeated
     segments. ``floats``: the points (2 each), the triangles' attributes and area bounds,
-    the centroid of the first bad triangle left.
+    the centroid of the first bad triangle left, with grading the input's feature sizes
+    (``Mesh.graded_features``: the first internal points, 2 each, then their sizes).
 
     ``points`` (n, 2) validated; ``seg`` (s, 2) int64 input rows, ``smark`` their
     markers and ``vmark`` the vertices'; ``holes`` (h, 2); ``regions`` (r, 4) with NaN for
@@ -194,8 +223,10 @@ def small_mesh(points, seg, smark, vmark, holes, regions, convex_hull, refining,
     constant, centroid, the split mode); ``seeds``: ``SEEDS``; ``limits``: the new vertices
     from which a job is refined in parts (``parts.PARTS_MIN``), the slots from which the
     output is extracted on two threads (``extract.PARALLEL_MIN``) and the most new vertices
-    the area bounds may ask for (beyond it a call is not small): the Python driver runs
-    where they are reached (they are read at each call)."""
+    the area bounds may ask for (beyond it a call is not small), and the most size-field
+    rounds (``refinement.MAX_ROUNDS``): the Python driver runs where they are reached (they
+    are read at each call). ``size``: a constant size field (0: none); ``slope``:
+    ``grading - 1`` (-1: no grading)."""
     n = points.shape[0]
     nseg0 = seg.shape[0]
     # -- triangulate_vertices: the insertion order, the build ----------------------------
@@ -313,13 +344,14 @@ def small_mesh(points, seg, smark, vmark, holes, regions, convex_hull, refining,
         attr_c[2 + i] = regions[i, 2]
         if np.isfinite(regions[i, 3]) and regions[i, 3] > 0:
             area_c[2 + i] = regions[i, 3]
-    # -- refinement (refinement.refine_domain, one round; ruppert.refine_mesh) -----------
+    # -- refinement (refinement.refine_domain and its size-field rounds; ruppert.refine_mesh)
     cstats = np.zeros(len(CONFORM_STATS), dtype=np.int64)
     rstats = np.zeros(RSTATS_SIZE, dtype=np.int64)
     stopped = False
     nleft = 0
     left = np.empty(0, dtype=np.int64)
-    nv0 = nv
+    rounds = 0
+    features = np.empty(0)
     if refining:
         code_t = state + np.int32(1)
         for t in range(ntri):
@@ -329,128 +361,178 @@ def small_mesh(points, seg, smark, vmark, holes, regions, convex_hull, refining,
         for i in range(area_c.shape[0]):
             area_bound[1 + i] = max_area if np.isnan(area_c[i]) else min(area_c[i], max_area)
         area_bound[1] = max_area
-        expected = 0
-        finite = False
-        for i in range(1, area_bound.shape[0]):
-            finite |= area_bound[i] < np.inf
-        if finite:
-            expected = int(0.85 * area_over_bound(pts, tv, ntri, code_t, area_bound)) + 1024
-            if max_steiner >= 0:
-                expected = min(expected, max_steiner + 16)
-            expected = min(expected, 1 << 27)
-        expected = max(expected, MIN_ROOM)
-        if expected >= limits[0] or expected > limits[2]:
-            return _fallback(10)      # (two parts, or a large job: the Python driver)
-        want = nv + expected
-        if want > capv:
-            capv = want
-            pts = _grown_rows(pts, capv)
-            vt = _grown(vt, capv)
-            tv = _grown(tv, 8 * capv + 64)
-            tn = _grown(tn, 8 * capv + 64)
-            tc = _grown_fill(tc, 8 * capv + 64, np.int32(-1))
-        center = np.zeros(capv, dtype=np.bool_)
-        qa, qb, nq = _subsegment_queue(tv, tn, tc, ntri, nv, np.int64(capv), center)
-        vseg = _filled(capv, np.int32(-1))
-        for i in range(nbend):
-            vseg[bends[i, 0]] = bends[i, 1]
-        capt = tv.shape[0] // 4
-        code = np.zeros(capt, dtype=np.int32)
-        for t in range(ntri):
-            code[t] = code_t[t]
-        nb0 = 64 + 8 * int(math.sqrt(capv))
-        rbend_v = np.empty(nb0, dtype=np.int32)
-        rbend_s = np.empty(nb0, dtype=np.int32)
-        rnbend = np.int64(0)
-        qstats = rstats[R_QUEUE:]
-        qhead = _filled(QHEAD_SIZE, np.int32(-1))     # (queue.new_queue)
-        qhead[BUMP] = 0
-        for i in range(COUNTS, QHEAD_SIZE):
-            qhead[i] = 0
-        qent = np.empty(ENTRY * (2 * capt + 2 * RESERVE), dtype=np.int32)
-        bound = fparams[0]
-        floor2 = fparams[1]
-        nh = _initial_queue(pts, tv, tc, center, vseg, ends, ntri, code, area_bound, bound,
-                            floor2, qent, qhead, qstats)
-        stamp = _filled(capt, np.int32(-1))
-        rng3 = np.empty(1, dtype=np.uint64)
-        rng3[0] = seeds[1]
-        params = _grown(fparams, fparams.shape[0])
-        budget = max_steiner if max_steiner >= 0 else 10 ** 9
+        # a size field (refinement._Rounds): a bound per triangle, the region state and the
+        # static bound of each code, the input's feature sizes for grading
+        sized = size > 0 or slope >= 0
+        state_of = np.empty(area_bound.shape[0], dtype=np.int32)
+        for i in range(state_of.shape[0]):
+            state_of[i] = i - 1
+        state_of[0] = 1
+        static_tab = area_bound
+        if sized:
+            slots, tri = kept_slots(tv, ntri, code_t)
+            if slope >= 0:
+                features = shortest_edges(pts[:nv], tri, nv)
+            static = _gathered(static_tab, code_t, slots)
+            state_of, static_tab, area_bound, code_t = _retabled(
+                state_of, static_tab, area_bound, code_t, slots, static, static)
+        nv_start = nv
+        center_prev = np.zeros(0, dtype=np.bool_)
         while True:
-            scratch = np.empty(2 * capt + capv + max(capv + 16, tv.shape[0]), dtype=np.int32)
-            for t in range(capt):
-                scratch[t] = stamp[t]
-            params[4] = float(budget - (nv - nv0))
-            status, nv, ntri, nq, rnbend, nh = refine_ordinary(
-                pts, nv, tv, tn, tc, vt, ntri, code, area_bound, qa, qb, nq, center, vseg,
-                ends, rbend_v, rbend_s, rnbend, cstats, rstats, qent, qhead, nh, scratch,
-                rng3, params)
-            stamp = _grown(scratch, capt)
-            if status == OK and qstats[2] > 0:
-                return _fallback(11)  # (a full queue: the Python driver)
-            if status == OK:
-                break
-            if status == TOO_MANY_STEINER:
-                stopped = True
-                break
-            if status == STACK_FULL or status != NEED_ROOM:
-                return _fallback(12)  # (the Python driver raises)
-            if nv + 8 > capv or ntri + 4 > tv.shape[0] // 4:
-                # (constrain/split_point.grow_split_arrays)
-                capv = int(capv * 1.5) + 16
-                size = max(qa.shape[0], nq + 4 * capv + 64)
-                if rnbend + 2 > rbend_v.shape[0]:
-                    bsize = 2 * rbend_v.shape[0] + 64
-                    rbend_v = _grown(rbend_v, bsize)
-                    rbend_s = _grown(rbend_s, bsize)
+            rounds += 1
+            budget = 10 ** 9 if max_steiner < 0 else max(0, max_steiner - (nv - nv_start))
+            expected = 0
+            finite = False
+            for i in range(1, area_bound.shape[0]):
+                finite |= area_bound[i] < np.inf
+            if finite:
+                expected = int(0.85 * area_over_bound(pts, tv, ntri, code_t, area_bound)) + 1024
+                if max_steiner >= 0:
+                    expected = min(expected, budget + 16)
+                expected = min(expected, 1 << 27)
+            expected = max(expected, MIN_ROOM)
+            if expected >= limits[0] or expected > limits[2]:
+                return _fallback(10)      # (two parts, or a large job: the Python driver)
+            want = nv + expected
+            if want > capv:
+                capv = want
                 pts = _grown_rows(pts, capv)
                 vt = _grown(vt, capv)
-                center = _grown_fill(center, capv, False)
-                tv = _grown(tv, 8 * capv)
-                tn = _grown(tn, 8 * capv)
-                tc = _grown_fill(tc, 8 * capv, np.int32(-1))
-                qa = _grown(qa, size)
-                qb = _grown(qb, size)
-                capt = tv.shape[0] // 4
-                vseg = _grown_fill(vseg, capv, np.int32(-1))
-                code = _grown_fill(code, capt, np.int32(0))
-                stamp = _grown_fill(stamp, capt, np.int32(-1))
-            else:
-                if rnbend + 2 > rbend_v.shape[0]:
-                    bsize = 2 * rbend_v.shape[0] + 64
-                    rbend_v = _grown(rbend_v, bsize)
-                    rbend_s = _grown(rbend_s, bsize)
-                if nq + 2 * nv + 64 > qa.shape[0]:
-                    qsize = 2 * qa.shape[0] + 2 * nv + 64
-                    qa = _grown(qa, qsize)
-                    qb = _grown(qb, qsize)
-            size = max(qent.shape[0] // ENTRY, 2 * capt + 2 * RESERVE, 2 * nh + 2 * RESERVE)
-            if size > qent.shape[0] // ENTRY:
-                qent = _grown(qent, ENTRY * size)
-        left = np.empty(ntri, dtype=np.int64)
-        skipped = (rstats[R_OUTSIDE] + rstats[R_BLOCKED] + rstats[R_COINCIDENT] + qstats[0]
-                   + qstats[1])
-        if stopped or skipped:
-            nleft = count_bad(pts, tv, tc, center, vseg, ends, ntri, code, area_bound, bound,
-                              floor2, left)
-        left = _grown(left, nleft)
-        # (split_point.record_splits)
-        if nv > nv0:
-            labels = _labels_to(labels, nv0, nv)
-        if rnbend:
-            more = _grown_rows(bends, bends.shape[0] + rnbend)
-            for i in range(rnbend):
-                more[bends.shape[0] + i, 0] = rbend_v[i]
-                more[bends.shape[0] + i, 1] = rbend_s[i]
-            bends = more
-            for i in range(rnbend):
-                pieces[rbend_s[i]] += 1
+                tv = _grown(tv, 8 * capv + 64)
+                tn = _grown(tn, 8 * capv + 64)
+                tc = _grown_fill(tc, 8 * capv + 64, np.int32(-1))
+            center = np.zeros(capv, dtype=np.bool_)
+            qa, qb, nq = _subsegment_queue(tv, tn, tc, ntri, nv, np.int64(capv), center)
+            for i in range(center_prev.shape[0]):     # (a later round: refine_center)
+                center[i] = center_prev[i]
+            vseg = _filled(capv, np.int32(-1))
+            for i in range(bends.shape[0]):
+                vseg[bends[i, 0]] = bends[i, 1]
+            capt = tv.shape[0] // 4
+            code = np.zeros(capt, dtype=np.int32)
+            for t in range(ntri):
+                code[t] = code_t[t]
+            nb0 = 64 + 8 * int(math.sqrt(capv))
+            rbend_v = np.empty(nb0, dtype=np.int32)
+            rbend_s = np.empty(nb0, dtype=np.int32)
+            rnbend = np.int64(0)
+            round_c = np.zeros(len(CONFORM_STATS), dtype=np.int64)
+            round_r = np.zeros(RSTATS_SIZE, dtype=np.int64)
+            qstats = round_r[R_QUEUE:]
+            qhead = _filled(QHEAD_SIZE, np.int32(-1))     # (queue.new_queue)
+            qhead[BUMP] = 0
+            for i in range(COUNTS, QHEAD_SIZE):
+                qhead[i] = 0
+            qent = np.empty(ENTRY * (2 * capt + 2 * RESERVE), dtype=np.int32)
+            bound = fparams[0]
+            floor2 = fparams[1]
+            nh = _initial_queue(pts, tv, tc, center, vseg, ends, ntri, code, area_bound,
+                                bound, floor2, qent, qhead, qstats)
+            stamp = _filled(capt, np.int32(-1))
+            rng3 = np.empty(1, dtype=np.uint64)
+            rng3[0] = seeds[1]
+            params = _grown(fparams, fparams.shape[0])
+            nv0 = nv
+            stopped_now = False
+            while True:
+                scratch = np.empty(2 * capt + capv + max(capv + 16, tv.shape[0]),
+                                   dtype=np.int32)
+                for t in range(capt):
+                    scratch[t] = stamp[t]
+                params[4] = float(budget - (nv - nv0))
+                status, nv, ntri, nq, rnbend, nh = refine_ordinary(
+                    pts, nv, tv, tn, tc, vt, ntri, code, area_bound, qa, qb, nq, center,
+                    vseg, ends, rbend_v, rbend_s, rnbend, round_c, round_r, qent, qhead, nh,
+                    scratch, rng3, params)
+                stamp = _grown(scratch, capt)
+                if status == OK and qstats[2] > 0:
+                    return _fallback(11)  # (a full queue: the Python driver)
+                if status == OK:
+                    break
+                if status == TOO_MANY_STEINER:
+                    stopped_now = True
+                    break
+                if status == STACK_FULL or status != NEED_ROOM:
+                    return _fallback(12)  # (the Python driver raises)
+                if nv + 8 > capv or ntri + 4 > tv.shape[0] // 4:
+                    # (constrain/split_point.grow_split_arrays)
+                    capv = int(capv * 1.5) + 16
+                    size_q = max(qa.shape[0], nq + 4 * capv + 64)
+                    if rnbend + 2 > rbend_v.shape[0]:
+                        bsize = 2 * rbend_v.shape[0] + 64
+                        rbend_v = _grown(rbend_v, bsize)
+                        rbend_s = _grown(rbend_s, bsize)
+                    pts = _grown_rows(pts, capv)
+                    vt = _grown(vt, capv)
+                    center = _grown_fill(center, capv, False)
+                    tv = _grown(tv, 8 * capv)
+                    tn = _grown(tn, 8 * capv)
+                    tc = _grown_fill(tc, 8 * capv, np.int32(-1))
+                    qa = _grown(qa, size_q)
+                    qb = _grown(qb, size_q)
+                    capt = tv.shape[0] // 4
+                    vseg = _grown_fill(vseg, capv, np.int32(-1))
+                    code = _grown_fill(code, capt, np.int32(0))
+                    stamp = _grown_fill(stamp, capt, np.int32(-1))
+                else:
+                    if rnbend + 2 > rbend_v.shape[0]:
+                        bsize = 2 * rbend_v.shape[0] + 64
+                        rbend_v = _grown(rbend_v, bsize)
+                        rbend_s = _grown(rbend_s, bsize)
+                    if nq + 2 * nv + 64 > qa.shape[0]:
+                        qsize = 2 * qa.shape[0] + 2 * nv + 64
+                        qa = _grown(qa, qsize)
+                        qb = _grown(qb, qsize)
+                size_q = max(qent.shape[0] // ENTRY, 2 * capt + 2 * RESERVE,
+                             2 * nh + 2 * RESERVE)
+                if size_q > qent.shape[0] // ENTRY:
+                    qent = _grown(qent, ENTRY * size_q)
+            left = np.empty(ntri, dtype=np.int64)
+            skipped = (round_r[R_OUTSIDE] + round_r[R_BLOCKED] + round_r[R_COINCIDENT]
+                       + qstats[0] + qstats[1])
+            nleft = 0
+            if stopped_now or skipped:
+                nleft = count_bad(pts, tv, tc, center, vseg, ends, ntri, code, area_bound,
+                                  bound, floor2, left)
+            left = _grown(left, nleft)
+            for i in range(cstats.shape[0]):        # (summed over the rounds)
+                cstats[i] += round_c[i]
+            for i in range(rstats.shape[0]):
+                rstats[i] += round_r[i]
+            stopped |= stopped_now
+            # (split_point.record_splits)
+            if nv > nv0:
+                labels = _labels_to(labels, nv0, nv)
+            if rnbend:
+                more = _grown_rows(bends, bends.shape[0] + rnbend)
+                for i in range(rnbend):
+                    more[bends.shape[0] + i, 0] = rbend_v[i]
+                    more[bends.shape[0] + i, 1] = rbend_s[i]
+                bends = more
+                for i in range(rnbend):
+                    pieces[rbend_s[i]] += 1
+            center_prev = _grown(center, nv)
+            code_t = _grown(code, ntri)
+            if not sized or stopped_now:
+                break
+            # the size field on the refined mesh (refinement._Rounds.retable)
+            slots, tri = kept_slots(tv, ntri, code_t)
+            static = _gathered(static_tab, code_t, slots)
+            hc = _filled(slots.shape[0] if size > 0 else 0, size)
+            at = _filled(nv if size > 0 else 0, size)
+            want_t, unmet = round_bounds(pts[:nv], tri, slots, static, hc, at, features,
+                                         slope, np.empty(0, dtype=np.bool_), left, ntri)
+            if not unmet:
+                break
+            if rounds == limits[3]:
+                return _fallback(15)          # (the rounds ran out: the driver warns)
+            state_of, static_tab, area_bound, code_t = _retabled(
+                state_of, static_tab, area_bound, code_t, slots, static, want_t)
         # the region state of each slot again (refine_domain's state_of[code])
         state = np.empty(ntri, dtype=np.int32)
         for t in range(ntri):
-            c = code[t]
-            state[t] = 1 if c == 0 else c - 1
+            c = code_t[t]
+            state[t] = 1 if c == 0 else state_of[c]
     # -- mesh_assemble._assemble -----------------------------------------------------------
     newid = np.empty(ntri, dtype=np.int32)
     if ntri >= limits[1]:
@@ -553,6 +635,7 @@ def small_mesh(points, seg, smark, vmark, holes, regions, convex_hull, refining,
     counts[8] = nleft
     counts[9] = stopped
     counts[10] = nstats
+    counts[11] = features.shape[0]
     o = HEADER
     for block in (bstats, sstats):
         for i in range(block.shape[0]):
@@ -565,14 +648,16 @@ def small_mesh(points, seg, smark, vmark, holes, regions, convex_hull, refining,
         for i in range(refine_index.shape[0]):
             j = refine_index[i]
             counts[o] = cstats[j] if j < nc else (rstats[j - nc] if j < nc + nr
-                                                   else (j - nc - nr if j < nc + nr + 2
-                                                         else stopped))
+                                                   else (0 if j == nc + nr else
+                                                         (rounds if j == nc + nr + 1
+                                                          else stopped)))
             o += 1
     counts[o] = ntri - m - ghosts           # triangles_removed
     o += 1
     for i in range(nseg):
         counts[o + i] = pieces[i]
-    xy = np.empty(2 * nv + 2 * m + 2)
+    nf = features.shape[0]
+    xy = np.empty(2 * nv + 2 * m + 2 + 3 * nf)
     for i in range(nv):
         xy[2 * i] = points[i, 0] if i < n else pts[i, 0]
         xy[2 * i + 1] = points[i, 1] if i < n else pts[i, 1]
@@ -586,4 +671,9 @@ def small_mesh(points, seg, smark, vmark, holes, regions, convex_hull, refining,
         a, b, c = tv[4 * t], tv[4 * t + 1], tv[4 * t + 2]
         xy[2 * nv + 2 * m] = (pts[a, 0] + pts[b, 0] + pts[c, 0]) / 3
         xy[2 * nv + 2 * m + 1] = (pts[a, 1] + pts[b, 1] + pts[c, 1]) / 3
+    o = 2 * nv + 2 * m + 2
+    for i in range(nf):                     # grading: the input's feature sizes, by point
+        xy[o + 2 * i] = pts[i, 0]
+        xy[o + 2 * i + 1] = pts[i, 1]
+        xy[o + 2 * nf + i] = features[i]
     return counts, out, xy

@@ -371,11 +371,11 @@ def triangulate(vertices, segments=None, holes=None, regions=None, *, convex_hul
         got = None if refining is None else small_triangulate(
             Mesh, pts, segments, holes, regions, vertex_markers, segment_markers,
             convex_hull, snap, refining, min_angle, max_area, max_steiner, insertion,
-            split_boundary, split_segments)
+            split_boundary, split_segments, size, grading)
         if got is not None:
-            mesh, nbad, first_bad, nsize = got
+            mesh, nbad, first_bad, nsize, features = got
             _finish(mesh, False, snap, quadratic, refining, min_angle, max_area, insertion,
-                    None, None, None, False, nbad, first_bad, max_steiner, nsize)
+                    grading, size, features, False, nbad, first_bad, max_steiner, nsize)
             return mesh
     internal = triangulate_vertices(pts, nseg)
     if internal.status in (SINGLE_POINT, ALL_COLLINEAR):

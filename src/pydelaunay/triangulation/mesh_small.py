@@ -2,6 +2,8 @@
 which calls qualify, and the :class:`Mesh` built from the kernel's arrays exactly as
 ``mesh_assemble._assemble`` builds it from the Python driver's."""
 import functools
+import math
+import numbers
 
 import numpy as np
 
@@ -14,6 +16,7 @@ from ..refine import parts
 from ..refine.kernel import RSTATS_SIZE
 from ..refine.small import HEADER, SEEDS, small_mesh
 from .mesh_input import _int_table, _tables
+from . import refinement
 from .refinement import default_max_steiner, needs_budget
 
 # the most vertices plus segments of a call taken by the one compiled call, and the most
@@ -27,19 +30,23 @@ def qualifies(n, nseg, conforming, fill, boundary_count, vertex_attributes, size
               unsuitable, insertion, progress, triangle_bounds, min_angle):
     """Whether a call of ``n`` vertices and ``nseg`` segments with these switches is one
     ``small_mesh`` handles (an angle above 34 degrees warns on validation, and the warning
-    must not be given twice when the call falls back)."""
+    must not be given twice when the call falls back; a size field only as a number, with
+    or without grading)."""
+    constant = size is None or (isinstance(size, numbers.Real) and not isinstance(size, bool)
+                                and math.isfinite(size) and size > 0)
     return (n + nseg <= SMALL_MAX and n < cdt.PARALLEL_MIN and not conforming
-            and fill is None and boundary_count is None and vertex_attributes is None and size is None
-            and grading is None and unsuitable is None and progress is None
+            and fill is None and boundary_count is None and vertex_attributes is None
+            and constant and unsuitable is None and progress is None
             and triangle_bounds is None and insertion != "grid"
             and (min_angle is None or min_angle <= 34))
 
 
 def small_triangulate(cls, pts, segments, holes, regions, vertex_markers, segment_markers,
                       convex_hull, snap, refining, min_angle, max_area, max_steiner,
-                      insertion, split_boundary, split_segments):
+                      insertion, split_boundary, split_segments, size=None, grading=None):
     """The :class:`Mesh` (``cls``) of a qualifying call, the count of bad triangles left,
-    the centroid of the first, and the input's vertices plus segments; or ``None`` where
+    the centroid of the first, the input's vertices plus segments, and with grading the
+    input's feature sizes (``Mesh.graded_features``); or ``None`` where
     the Python driver must run (it then gives the warnings and errors; every validation
     error here falls back to it, so that the errors come in its order)."""
     n = pts.shape[0]
@@ -68,10 +75,12 @@ def small_triangulate(cls, pts, segments, holes, regions, vertex_markers, segmen
         pts, seg, smark, vmark, hole_pts, reg4, bool(convex_hull), bool(refining), add_hull,
         float(snap), np.inf if max_area is None else float(max_area),
         -1 if max_steiner is None else int(max_steiner), params, SEEDS, REFINE_INDEX,
-        _limits(parts.PARTS_MIN, extract.PARALLEL_MIN, SMALL_NEW_VERTICES))
+        _limits(parts.PARTS_MIN, extract.PARALLEL_MIN, SMALL_NEW_VERTICES,
+                refinement.MAX_ROUNDS),
+        0.0 if size is None else float(size), -1.0 if grading is None else grading - 1.0)
     if counts[0]:
         return None
-    (_, m, k, nh, N, nrep, ns, nb, nleft, stopped, nstats) = counts[:HEADER].tolist()
+    (_, m, k, nh, N, nrep, ns, nb, nleft, stopped, nstats, nf) = counts[:HEADER].tolist()
     stats = dict(zip(REFINE_KEYS if refining else CDT_KEYS,
                      counts[HEADER:HEADER + nstats].tolist()))
     if refining:
@@ -101,7 +110,11 @@ def small_triangulate(cls, pts, segments, holes, regions, vertex_markers, segmen
                duplicate_segments=repeated, holes=hole_pts.copy(), regions=region_rows,
                convex_hull=bool(convex_hull), fill=None, input_segments=input_segments,
                bends=bends, _pieces=pieces)
-    return mesh, nleft, (float(floats[-2]), float(floats[-1])), n + nseg_in
+    o = 2 * N + 2 * m
+    features = None
+    if grading is not None:
+        features = (floats[o + 2:o + 2 + 2 * nf].reshape(nf, 2), floats[o + 2 + 2 * nf:])
+    return mesh, nleft, (float(floats[o]), float(floats[o + 1])), n + nseg_in, features
 
 
 # (the small arrays of every call, made once per value: each costs a small call a
@@ -118,14 +131,14 @@ def _params(angle, snap, insertion, split):
 
 
 @functools.lru_cache(maxsize=8)
-def _limits(parts_min, slots, new_vertices):
-    return np.array([parts_min, slots, new_vertices], dtype=np.int64)
+def _limits(parts_min, slots, new_vertices, rounds):
+    return np.array([parts_min, slots, new_vertices, rounds], dtype=np.int64)
 
 
 def _refine_index():
     """The keys of ``stats`` after a small call without and with refinement, and for the
     latter where ``small_mesh`` finds each of ``refine_stats``'s values: an index into
-    ``[cstats | rstats | 0 | 1 | stopped]`` (probed with distinct values, so that the order
+    ``[cstats | rstats | 0 | rounds | stopped]`` (probed with distinct values, so that the order
     and the choice of counters stay ``refine_stats``'s)."""
     nc = len(CONFORM_STATS)
     probe = refine_stats(np.arange(nc) + 10, np.arange(RSTATS_SIZE) + 10 + nc, -1)

@@ -4,14 +4,18 @@ Cases (issue 5's benchmark): ``square`` the unit square with ``min_angle=30`` an
 ``max_area=A`` (Triangle ``pq30aA``); ``wedge`` a 1 degree wedge closed by an arc-like polygon
 (small input angle: it must terminate); ``plate`` the bundled examples/plate.poly (two holes,
 two regions); ``screw`` the reference screw seat (../shared/data/screw.poly) with
-``size=3, grading=1.5`` (Triangle has no grading: its column is the same domain at the same
-angle without sizes, for scale). Prints our time, Triangle's, the ratio, both triangle
+``size=3, grading=1.5``, and the plate graded (its holes, no regions, ``size=0.5,
+grading=1.3``: holes and a graded size field). Triangle has no size field or grading; for those two rows it runs the job the way
+a Triangle user would (``run_triangle_sized``): ``pq30``, then rounds of ``-r`` with a bound
+per triangle (its ``.area`` file) from the same graded field on its own mesh, until no
+triangle is larger than the equilateral triangle of its size. Prints our time, Triangle's, the ratio, both triangle
 counts and the triangles kept for small input angles (``check()`` verifies every result),
 and with ``--insertions`` the triangle counts of every insertion strategy.
 
     python benchmarks/bench_refine.py --areas 1e-4 1e-5 1e-6 --repeat 3
     python benchmarks/bench_refine.py --areas 1e-4 --insertions --counters
     python benchmarks/bench_refine.py --areas 1e-5 1e-6 --one-thread
+    python benchmarks/bench_refine.py --only graded wedge --repeat 5
 
 A case of fewer than 1000 triangles (the wedge without an area bound: the fixed cost of a
 call) is timed 100 times as often.
@@ -82,10 +86,61 @@ def run_ours(d, angle, area, insertion="offcenter", workers=None):
 
 def run_triangle(d, angle, area):
     import triangle
+    if d.get("size") is not None or d.get("grading") is not None:
+        return run_triangle_sized(d, angle, area)
     opts = f"pq{angle}" + (f"a{area:.10f}".rstrip("0") if area else "") + "Q"
+    return triangle.triangulate(_triangle_input(d), opts)
+
+
+def _triangle_input(d):
     keys = ("vertices", "segments", "holes", "regions")
-    return triangle.triangulate({k: d[k] for k in keys
-                                 if d.get(k) is not None and len(d[k])}, opts)
+    return {k: d[k] for k in keys if d.get(k) is not None and len(d[k])}
+
+
+def run_triangle_sized(d, angle, area, rounds=40):
+    """Triangle on a size-field job (a constant ``size`` and ``grading``), as a user of
+    Triangle would run it: the domain's triangulation (``p``) for each input vertex's
+    shortest edge (the feature size grading starts from), ``pq<angle>``, then rounds of
+    ``rpq<angle>a`` with a bound per triangle (Triangle's ``.area`` file,
+    ``triangle_max_area``) wherever a triangle is larger than the equilateral triangle of the
+    graded size at its centroid (the mean of its corners'), until none is: the criterion our
+    refinement meets and ``Mesh.check()`` verifies. The graded sizes are Dijkstra's on the
+    mesh edges, our compiled ``refine.size.graded_sizes`` (the fastest we have; the time is
+    Triangle's job's)."""
+    import triangle
+    from pydelaunay.refine.size import EQUILATERAL, graded_sizes, triangle_adjacency
+    size = float(d["size"]) if d.get("size") is not None else math.inf
+    slope = d["grading"] - 1.0 if d.get("grading") is not None else None
+    inp = _triangle_input(d)
+    opts = f"pq{angle}" + (f"a{area:.10f}".rstrip("0") if area else "")
+    nin = len(d["vertices"])
+    features = np.full(nin, math.inf)
+    if slope is not None:
+        t = triangle.triangulate(inp, "pQ")
+        xy, tri = t["vertices"], t["triangles"]
+        for k in range(3):
+            a, b = tri[:, k], tri[:, (k + 1) % 3]
+            length = np.hypot(*(xy[a] - xy[b]).T)
+            np.minimum.at(features, a, length)
+            np.minimum.at(features, b, length)
+    t = triangle.triangulate(inp, opts + "Q")
+    for _ in range(rounds):
+        xy, tri = t["vertices"], t["triangles"]
+        h = np.full(len(xy), size)
+        if slope is not None:
+            h[:nin] = np.fmin(features, size)
+            offsets, targets = triangle_adjacency(len(xy), tri)
+            h = graded_sizes(xy, offsets, targets, h, slope)
+        want = EQUILATERAL * h[tri].mean(axis=1) ** 2
+        p = xy[tri]
+        areas = 0.5 * ((p[:, 1, 0] - p[:, 0, 0]) * (p[:, 2, 1] - p[:, 0, 1]) -
+                       (p[:, 2, 0] - p[:, 0, 0]) * (p[:, 1, 1] - p[:, 0, 1]))
+        big = areas > want
+        if not big.any():
+            break
+        t["triangle_max_area"] = np.where(big, want, -1.0)
+        t = triangle.triangulate(t, "r" + opts + "aQ")
+    return t
 
 
 def main():
@@ -103,6 +158,9 @@ def main():
     ap.add_argument("--one-thread", action="store_true",
                     help="also time workers=1 in the same rounds (the default uses every core; "
                          "a large job refines two parts at once) and check it gives the same mesh")
+    ap.add_argument("--only", nargs="+", metavar="WORD",
+                    help="only the cases whose name contains one of these words "
+                         "(for example: --only graded wedge)")
     args = ap.parse_args()
     for how in ("offcenter", "circumcenter", "grid"):
         run_ours(square(), 20, 0.1, how)              # compile (each insertion's kernels)
@@ -115,6 +173,10 @@ def main():
               ("comb a1e-5", comb(), 1e-5), ("plate", plate(), 1e-3)]
     if screw() is not None:
         cases.append(("screw graded", screw(), None))
+    graded = {k: v for k, v in plate().items() if k != "regions"}
+    cases.append(("plate graded", dict(graded, size=0.5, grading=1.3), None))
+    if args.only:
+        cases = [c for c in cases if any(w in c[0] for w in args.only)]
     for name, d, area in cases:
         mesh = run_ours(d, args.angle, area, args.insertion).check()
         ref = run_triangle(d, args.angle, area)

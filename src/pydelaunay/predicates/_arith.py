@@ -84,7 +84,7 @@ def two_product(a, b):
     return x, fma(a, b, -x)
 
 
-@njit(cache=True)
+@njit(cache=True, _nrt=False)  # (no allocation: see _stack.py)
 def diff_expansion(a, b, out):
     """Write a - b exactly into out[0:n] (tail, head), zeros eliminated; return n in {0, 1, 2}."""
     x, y = two_sum(a, -b)
@@ -98,7 +98,7 @@ def diff_expansion(a, b, out):
     return n
 
 
-@njit(cache=True)
+@njit(cache=True, _nrt=False)  # (no allocation: see _stack.py)
 def expansion_sum(e, elen, f, flen, h):
     """h = e + f; return its length (at most elen + flen).  h must not alias e or f.
 
@@ -133,7 +133,7 @@ def expansion_sum(e, elen, f, flen, h):
     return hlen
 
 
-@njit(cache=True)
+@njit(cache=True, _nrt=False)  # (no allocation: see _stack.py)
 def expansion_scale(e, elen, b, h):
     """h = e * b; return its length (at most 2 * elen).  h must not alias e (Theorem 19)."""
     if elen == 0 or b == 0.0:
@@ -159,7 +159,7 @@ def expansion_scale(e, elen, b, h):
     return hlen
 
 
-@njit(cache=True)
+@njit(cache=True, _nrt=False)  # (no allocation: see _stack.py)
 def expansion_product(e, elen, f, flen, h, t1, t2):
     """h = e * f as a sum of scaled copies of e; return its length (at most 2 * elen * flen).
 
@@ -175,13 +175,13 @@ def expansion_product(e, elen, f, flen, h, t1, t2):
     return hlen
 
 
-@njit(cache=True)
+@njit(cache=True, _nrt=False)  # (no allocation: see _stack.py)
 def expansion_negate(e, elen):
     for i in range(elen):
         e[i] = -e[i]
 
 
-@njit(cache=True)
+@njit(cache=True, _nrt=False)  # (no allocation: see _stack.py)
 def expansion_top(e, elen):
     """The most significant component: same sign as the exact value (0.0 for the empty one)."""
     if elen == 0:
@@ -189,7 +189,7 @@ def expansion_top(e, elen):
     return e[elen - 1]
 
 
-@njit(cache=True)
+@njit(cache=True, _nrt=False)  # (no allocation: see _stack.py)
 def cross_expansion(ux, uy, vx, vy, out):
     """out = ux*vy - uy*vx exactly (at most 4 components); return the length."""
     p, pe = two_product(ux, vy)

@@ -12,6 +12,11 @@ the stack), without a ``meminfo``: numba's reference counting skips it. It lives
 the function that made it: it must never be returned or stored beyond that call, only
 sliced and passed down, as the predicates' stages do. Its contents start undefined, as
 ``np.empty``'s.
+
+With no heap buffer left, the stages and the expansion helpers they call compile with
+``_nrt=False``: without it numba still calls its increment and decrement (which return at
+once on the missing ``meminfo``) for every slice and every helper call, and those calls
+alone were still a quarter of the 1 degree wedge's samples.
 """
 from llvmlite import ir
 from numba import types

@@ -56,7 +56,7 @@ def in_diametral_circle_filtered(ax, ay, bx, by, cx, cy):
     return math.nan
 
 
-@njit(cache=True)
+@njit(cache=True, _nrt=False)  # (no allocation: see _stack.py)
 def _expansion(ax, ay, bx, by, cx, cy):
     """Exact sign by expansion arithmetic; inputs must lie in the degree-2 safe range."""
     acx, acx_t = two_sum(ax, -cx)

@@ -25,7 +25,6 @@ Only the sign of a returned value is meaningful.
 """
 import math
 
-import numpy as np
 from numba import njit
 
 from . import _bignum as bn
@@ -225,7 +224,7 @@ def _stage_b(ax, ay, bx, by, cx, cy, axt, ayt, bxt, byt, cxt, cyt):
     return math.nan
 
 
-@njit(cache=True)
+@njit(cache=True, _nrt=False)  # (no allocation: see _stack.py)
 def _term(w, o, ux, nux, uy, nuy, vx, nvx, vy, nvy, wx, nwx, wy, nwy, m, out):
     """out = (ux^2 + uy^2) * (vx*wy - vy*wx); return its length.
 
@@ -247,7 +246,7 @@ def _term(w, o, ux, nux, uy, nuy, vx, nvx, vy, nvy, wx, nwx, wy, nwy, m, out):
     return expansion_product(lift, nl, cross, nc, out, t1, t2)
 
 
-@njit(cache=True)
+@njit(cache=True, _nrt=False)  # (no allocation: see _stack.py)
 def _lifted_term(w, o, ux, uy, cross, ncross, out):
     """out = (ux^2 + uy^2) * cross for doubles ux, uy; scratch w[o:o+40]; return the length."""
     t8 = w[o:o + 8]
@@ -260,7 +259,7 @@ def _lifted_term(w, o, ux, uy, cross, ncross, out):
     return expansion_sum(x16, nx, y16, ny, out)
 
 
-@njit(cache=True)
+@njit(cache=True, _nrt=False)  # (no allocation: see _stack.py)
 def _exact_differences(adx, ady, bdx, bdy, cdx, cdy):
     """Intermediate stage: exact sign when the six differences are exact doubles (grids,
     exactly cocircular input).  One small buffer, no products of long expansions."""
@@ -284,7 +283,7 @@ def _exact_differences(adx, ady, bdx, bdy, cdx, cdy):
     return expansion_top(det, n)
 
 
-@njit(cache=True)
+@njit(cache=True, _nrt=False)  # (no allocation: see _stack.py)
 def _expansion(ax, ay, bx, by, cx, cy, dx, dy):
     """Exact sign by stage B, then expansion arithmetic; inputs must lie in the degree-4 safe
     range."""
@@ -321,7 +320,8 @@ def _expansion(ax, ay, bx, by, cx, cy, dx, dy):
     m = 2 * L * L                 # product of two differences
     t = 8 * m * m                 # a lifted term (lift, 2m, times minor, 2m)
     scratch = 10 * m + t
-    w = np.empty(scratch + 3 * t + 2 * t + 3 * t)
+    # (L <= 2: at most 10 * 8 + 512 + 8 * 512 = 4,688 doubles, 37 KB of stack)
+    w = stack_empty(4688)
     at = w[scratch:scratch + t]
     bt = w[scratch + t:scratch + 2 * t]
     ct = w[scratch + 2 * t:scratch + 3 * t]

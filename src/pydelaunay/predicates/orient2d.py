@@ -143,7 +143,7 @@ def _stage_b(acx, bcx, acy, bcy, acxt, bcxt, acyt, bcyt):
     return math.nan
 
 
-@njit(cache=True)
+@njit(cache=True, _nrt=False)  # (no allocation: see _stack.py)
 def _expansion(ax, ay, bx, by, cx, cy):
     """Exact sign by expansion arithmetic; inputs must lie in the degree-2 safe range."""
     acx, acx_t = two_sum(ax, -cx)

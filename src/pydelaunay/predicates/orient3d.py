@@ -12,7 +12,6 @@ meaningful.
 """
 import math
 
-import numpy as np
 from numba import njit
 
 from . import _bignum as bn
@@ -80,7 +79,7 @@ def orient3d_filtered(ax, ay, az, bx, by, bz, cx, cy, cz, dx, dy, dz):
     return math.nan
 
 
-@njit(cache=True)
+@njit(cache=True, _nrt=False)  # (no allocation: see _stack.py)
 def _term(w, m, z, nz, vx, nvx, vy, nvy, ux, nux, uy, nuy, out):
     """out = z * (vx*uy - vy*ux); return its length.  Scratch w holds 8m + 2*len(out)."""
     p1 = w[0:m]
@@ -95,7 +94,7 @@ def _term(w, m, z, nz, vx, nvx, vy, nvy, ux, nux, uy, nuy, out):
     return expansion_product(minor, nm, z, nz, out, t1, t2)
 
 
-@njit(cache=True)
+@njit(cache=True, _nrt=False)  # (no allocation: see _stack.py)
 def _expansion(ax, ay, az, bx, by, bz, cx, cy, cz, dx, dy, dz):
     """Exact sign by expansion arithmetic; inputs must lie in the degree-3 safe range."""
     dif = stack_empty(18)
@@ -124,7 +123,8 @@ def _expansion(ax, ay, az, bx, by, bz, cx, cy, cz, dx, dy, dz):
     m = 2 * L * L                   # product of two differences
     t = 4 * m * L                   # a term: minor (2m) times a difference (L)
     scratch = 8 * m + 2 * t
-    w = np.empty(scratch + 3 * t + 2 * t + 3 * t)
+    # (L <= 2: at most 8 * 8 + 2 * 64 + 8 * 64 = 704 doubles)
+    w = stack_empty(704)
     at = w[scratch:scratch + t]
     bt = w[scratch + t:scratch + 2 * t]
     ct = w[scratch + 2 * t:scratch + 3 * t]

@@ -386,9 +386,13 @@ def refine_any(pts, nv, tv, tn, tc, vt, ntri, code, area_bound, qa, qb, nq, cent
                   rng, params, _orient_any, _incircle_any, conform_any)
 
 
-@njit(cache=True)
+# (the loops over every triangle without numba's reference counts: with them, the inlined
+# badness test paid an atomic increment and decrement per array per triangle, a quarter of
+# a small call's time in perf)
+@njit(cache=True, _nrt=False)
 def _initial_queue(pts, tv, tc, center, vseg, ends, ntri, code, area_bound, bound, floor2,
                    qent, qhead, qstats):
+    """Queue every bad triangle of the first ``ntri`` slots; the queue's new count."""
     nh = 0
     for t in range(ntri):
         key = badness(pts, tv, tc, center, vseg, ends, t, code, area_bound, bound, floor2, qstats)
@@ -401,7 +405,13 @@ def _initial_queue(pts, tv, tc, center, vseg, ends, ntri, code, area_bound, boun
 @njit(cache=True)
 def count_bad(pts, tv, tc, center, vseg, ends, ntri, code, area_bound, bound, floor2, out):
     """Slots of the bad triangles left (``out``), for the report; returns their number."""
-    qstats = np.zeros(3, dtype=np.int64)
+    return _count_bad(pts, tv, tc, center, vseg, ends, ntri, code, area_bound, bound,
+                      floor2, out, np.zeros(3, dtype=np.int64))
+
+
+@njit(cache=True, _nrt=False)
+def _count_bad(pts, tv, tc, center, vseg, ends, ntri, code, area_bound, bound, floor2, out,
+               qstats):
     m = 0
     for t in range(ntri):
         if badness(pts, tv, tc, center, vseg, ends, t, code, area_bound, bound, floor2, qstats) >= 0:

@@ -11,6 +11,7 @@ import pytest
 import pydelaunay as pd
 from pydelaunay.constrain import cdt, extract
 from pydelaunay.refine import parts
+from pydelaunay.refine import small as compiled
 from pydelaunay.triangulation import mesh as mesh_module
 from pydelaunay.triangulation import mesh_small
 
@@ -127,15 +128,22 @@ DONE = [
 ]
 # calls it hands to the Python driver, and the step that gives up (0: not tried)
 HANDED = [
-    ("a hole outside", (RING, RINGS, [[5, 5]]), dict(min_angle=30), 7),
-    ("a hole on a segment", (RING, RINGS, [[1.5, 1]]), dict(min_angle=30), 7),
-    ("duplicate vertices", (np.vstack([RING, RING[:1]]), RINGS), dict(min_angle=30), 3),
-    ("a segment out of range", (RING, [[0, 9]]), dict(min_angle=30), 4),
-    ("a segment of zero length", (RING, [[0, 0]]), dict(min_angle=30), 4),
-    ("collinear vertices", (np.array([[0, 0], [1, 1], [2, 2]], float),), {}, 2),
-    ("tiny coordinates", (RING * 2.0 ** -200, RINGS), dict(min_angle=30), 1),
-    ("an extent refinement refuses", (RING * 2.0 ** 400, RINGS), dict(min_angle=30), 5),
-    ("segments that enclose nothing", (POINTS, [[0, 1], [2, 3]]), {}, 13),
+    ("a hole outside", (RING, RINGS, [[5, 5]]), dict(min_angle=30), compiled.GAVE_UP_HOLE_SEED),
+    ("a hole on a segment", (RING, RINGS, [[1.5, 1]]), dict(min_angle=30),
+     compiled.GAVE_UP_HOLE_SEED),
+    ("duplicate vertices", (np.vstack([RING, RING[:1]]), RINGS), dict(min_angle=30),
+     compiled.GAVE_UP_DUPLICATES),
+    ("a segment out of range", (RING, [[0, 9]]), dict(min_angle=30), compiled.GAVE_UP_SEGMENT),
+    ("a segment of zero length", (RING, [[0, 0]]), dict(min_angle=30),
+     compiled.GAVE_UP_SEGMENT),
+    ("collinear vertices", (np.array([[0, 0], [1, 1], [2, 2]], float),), {},
+     compiled.GAVE_UP_BUILD),
+    ("tiny coordinates", (RING * 2.0 ** -200, RINGS), dict(min_angle=30),
+     compiled.GAVE_UP_PREDICATES),
+    ("an extent refinement refuses", (RING * 2.0 ** 400, RINGS), dict(min_angle=30),
+     compiled.GAVE_UP_EXTENT),
+    ("segments that enclose nothing", (POINTS, [[0, 1], [2, 3]]), {},
+     compiled.GAVE_UP_EMPTY),
     ("an angle of 70 degrees", (RING, RINGS), dict(min_angle=70), 0),
     ("an angle above 34 degrees", (SQUARE, SIDES),
      dict(min_angle=35, max_area=0.05, max_steiner=50), 0),
@@ -197,7 +205,7 @@ def test_the_compiled_call_keeps_the_switches_of_the_large_paths(spy, monkeypatc
     monkeypatch.setattr(extract, "PARALLEL_MIN", 200_000)
     monkeypatch.setattr(cdt, "PARALLEL_MIN", 0)
     _run(True, (SQUARE, SIDES), dict(min_angle=30, max_area=1e-3))
-    assert spy == [10, 14]
+    assert spy == [compiled.GAVE_UP_LARGE, compiled.GAVE_UP_TWO_THREADS]
 
 
 def test_the_size_rounds_running_out_hand_the_call_to_the_python_driver(spy, monkeypatch):
@@ -207,7 +215,7 @@ def test_the_size_rounds_running_out_hand_the_call_to_the_python_driver(spy, mon
     monkeypatch.setattr(refinement, "MAX_ROUNDS", 1)
     kw = dict(min_angle=30, size=0.05, grading=1.2)
     got, got_warnings = _run(True, (RING, RINGS), kw)
-    assert spy == [15]
+    assert spy == [compiled.GAVE_UP_ROUNDS]
     want, want_warnings = _run(False, (RING, RINGS), kw)
     _assert_same(got, want)
     assert got_warnings == want_warnings

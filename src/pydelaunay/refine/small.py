@@ -41,6 +41,16 @@ from .ruppert import MIN_ROOM, _subsegment_queue
 from .size import area_over_bound, kept_slots, round_bounds, shortest_edges
 
 FALLBACK = 1
+# the step that gave up (``counts[1]`` with ``FALLBACK``; tests check it): coordinates that
+# need the predicates for any input, the build (collinear input), duplicate vertices, a bad
+# segment, the refinement extent, growth during segment insertion, a hole seed or a region
+# seed the driver would warn about, an open hole, a job for two parts or too large, a full
+# queue, an internal status, no triangle left, the output on two threads, the size-field
+# rounds run out
+(GAVE_UP_PREDICATES, GAVE_UP_BUILD, GAVE_UP_DUPLICATES, GAVE_UP_SEGMENT, GAVE_UP_EXTENT,
+ GAVE_UP_SEGMENT_ROOM, GAVE_UP_HOLE_SEED, GAVE_UP_OPEN_HOLE, GAVE_UP_REGION_SEED, GAVE_UP_LARGE,
+ GAVE_UP_QUEUE_FULL, GAVE_UP_STATUS, GAVE_UP_EMPTY, GAVE_UP_TWO_THREADS,
+ GAVE_UP_ROUNDS) = range(1, 16)
 HEADER = 12         # the counts that head the int64 buffer of a result (see ``small_mesh``)
 # the seeds of the random streams of the Python driver (segments, seeds and refinement)
 SEEDS = np.array([0x9E3779B97F4A7C15, 0x2545F4914F6CDD1D], dtype=np.uint64)
@@ -246,7 +256,7 @@ def small_mesh(points, seg, smark, vmark, holes, regions, convex_hull, refining,
     spts = _gather(points, order, np.empty((n, 2), dtype=np.float64))
     labels = _labels_to(order, n, n)
     if not points_are_ordinary(spts):
-        return _fallback(1)
+        return _fallback(GAVE_UP_PREDICATES)
     cap = max(2 * capv, 4)
     tv = np.empty(4 * cap, dtype=np.int32)
     tn = np.empty(4 * cap, dtype=np.int32)
@@ -255,10 +265,10 @@ def small_mesh(points, seg, smark, vmark, holes, regions, convex_hull, refining,
     dup_of = _filled(n, np.int32(-1))
     status, ntri = triangulate_ordinary(spts, tv, tn, stack, bstats, dup_of)
     if status != OK:
-        return _fallback(2)
+        return _fallback(GAVE_UP_BUILD)
     for i in range(n):
         if dup_of[i] >= 0:
-            return _fallback(3)
+            return _fallback(GAVE_UP_DUPLICATES)
     pts = np.empty((capv, 2), dtype=np.float64)
     for i in range(n):
         pts[i, 0] = spts[i, 0]
@@ -271,7 +281,7 @@ def small_mesh(points, seg, smark, vmark, holes, regions, convex_hull, refining,
     dup_rows = _filled(n, np.int64(-1))
     code, _ = check_segments(seg, np.int64(n), dup_rows, key)
     if code != 0:
-        return _fallback(4)
+        return _fallback(GAVE_UP_SEGMENT)
     if refining:
         x0, x1, y0, y1 = spts[0, 0], spts[0, 0], spts[0, 1], spts[0, 1]
         for i in range(n):
@@ -281,7 +291,7 @@ def small_mesh(points, seg, smark, vmark, holes, regions, convex_hull, refining,
             y1 = max(y1, spts[i, 1])
         extent = max(x1 - x0, y1 - y0)
         if not (2.0 ** -300 <= extent <= 2.0 ** 300):
-            return _fallback(5)
+            return _fallback(GAVE_UP_EXTENT)
     if add_hull:
         seg, smark = _hull_segments(tv, tn, ntri, labels, np.int64(n), seg, smark)
     nseg = seg.shape[0]
@@ -308,7 +318,7 @@ def small_mesh(points, seg, smark, vmark, holes, regions, convex_hull, refining,
         np.int64(0), scratch, stack, rng, sstats, pieces, sa, sb, snap, flush,
         np.int64(64 * (nseg + n) + 1024))
     if kstatus != OK:
-        return _fallback(6)
+        return _fallback(GAVE_UP_SEGMENT_ROOM)
     if nv > n:
         labels = _labels_to(labels, n, nv)
     bends = _pairs_of(bend_v, bend_s, nbend)
@@ -327,17 +337,17 @@ def small_mesh(points, seg, smark, vmark, holes, regions, convex_hull, refining,
     for i in range(holes.shape[0]):
         t = _seed_ok(pts, tv, tn, tc, ntri, holes[i, 0], holes[i, 1], start, rng2)
         if t < 0 or state[t] == 1:
-            return _fallback(7)
+            return _fallback(GAVE_UP_HOLE_SEED)
         _, open_boundary = flood(tv, tn, tc, ntri, t, state, np.int64(1), queue)
         if open_boundary:
-            return _fallback(8)
+            return _fallback(GAVE_UP_OPEN_HOLE)
     nreg = regions.shape[0]
     attr_c = np.zeros(2 + nreg)
     area_c = _filled(2 + nreg, np.nan)
     for i in range(nreg):
         t = _seed_ok(pts, tv, tn, tc, ntri, regions[i, 0], regions[i, 1], start, rng2)
         if t < 0 or state[t] == 1:
-            return _fallback(9)
+            return _fallback(GAVE_UP_REGION_SEED)
         if state[t] >= 2:
             continue        # (a second seed in a region: the first wins, no warning)
         flood(tv, tn, tc, ntri, t, state, np.int64(2 + i), queue)
@@ -392,7 +402,7 @@ def small_mesh(points, seg, smark, vmark, holes, regions, convex_hull, refining,
                 expected = min(expected, 1 << 27)
             expected = max(expected, MIN_ROOM)
             if expected >= limits[0] or expected > limits[2]:
-                return _fallback(10)      # (two parts, or a large job: the Python driver)
+                return _fallback(GAVE_UP_LARGE)      # (two parts, or a large job: the Python driver)
             want = nv + expected
             if want > capv:
                 capv = want
@@ -446,14 +456,14 @@ def small_mesh(points, seg, smark, vmark, holes, regions, convex_hull, refining,
                     scratch, rng3, params)
                 stamp = _grown(scratch, capt)
                 if status == OK and qstats[2] > 0:
-                    return _fallback(11)  # (a full queue: the Python driver)
+                    return _fallback(GAVE_UP_QUEUE_FULL)  # (a full queue: the Python driver)
                 if status == OK:
                     break
                 if status == TOO_MANY_STEINER:
                     stopped_now = True
                     break
                 if status == STACK_FULL or status != NEED_ROOM:
-                    return _fallback(12)  # (the Python driver raises)
+                    return _fallback(GAVE_UP_STATUS)  # (the Python driver raises)
                 if nv + 8 > capv or ntri + 4 > tv.shape[0] // 4:
                     # (constrain/split_point.grow_split_arrays)
                     capv = int(capv * 1.5) + 16
@@ -525,7 +535,7 @@ def small_mesh(points, seg, smark, vmark, holes, regions, convex_hull, refining,
             if not unmet:
                 break
             if rounds == limits[3]:
-                return _fallback(15)          # (the rounds ran out: the driver warns)
+                return _fallback(GAVE_UP_ROUNDS)          # (the rounds ran out: the driver warns)
             state_of, static_tab, area_bound, code_t = _retabled(
                 state_of, static_tab, area_bound, code_t, slots, static, want_t)
         # the region state of each slot again (refine_domain's state_of[code])
@@ -536,10 +546,10 @@ def small_mesh(points, seg, smark, vmark, holes, regions, convex_hull, refining,
     # -- mesh_assemble._assemble -----------------------------------------------------------
     newid = np.empty(ntri, dtype=np.int32)
     if ntri >= limits[1]:
-        return _fallback(14)          # (the output on two threads: the Python driver)
+        return _fallback(GAVE_UP_TWO_THREADS)          # (the output on two threads: the Python driver)
     m, ghosts = _number_half(tv, np.int64(0), ntri, state, newid)
     if m == 0:
-        return _fallback(13)          # (the Python driver says why)
+        return _fallback(GAVE_UP_EMPTY)          # (the Python driver says why)
     triangles = np.empty((m, 3), dtype=np.int32)
     neighbors = np.empty((m, 3), dtype=np.int32)
     edge_segment = np.empty((m, 3), dtype=np.int32)

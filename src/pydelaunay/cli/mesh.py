@@ -44,6 +44,9 @@ def register(sub):
     mp.add_argument("--insertion", default="offcenter", choices=INSERTIONS,
                     help="where bad triangles get their new vertex (default offcenter)")
     mp.add_argument("--max-steiner", type=int, metavar="N", help="add at most N vertices")
+    mp.add_argument("--min-size", type=float, metavar="L",
+                    help="size floor: leave triangles whose shortest edge is below L as they "
+                         "are (counted in the summary's refine_floor_left)")
     mp.add_argument("-Y", "--no-boundary-splits", dest="split_boundary", action="store_false",
                     help="never split the domain's boundary segments (Triangle's -Y)")
     mp.add_argument("--no-segment-splits", dest="split_segments", action="store_false",

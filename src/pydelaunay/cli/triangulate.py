@@ -62,9 +62,9 @@ def _check_options(args):
 
 def refinement_options(args, rep):
     """The refinement keywords only ``pydelaunay mesh`` sets (size, grading, insertion,
-    max_steiner, a progress report)."""
+    max_steiner, min_size, a progress report)."""
     out = {}
-    for name in ("size", "grading", "max_steiner"):
+    for name in ("size", "grading", "max_steiner", "min_size"):
         if getattr(args, name, None) is not None:
             out[name] = getattr(args, name)
     if getattr(args, "split_boundary", True) is False:

@@ -402,16 +402,12 @@ def _initial_queue(pts, tv, tc, center, vseg, ends, ntri, code, area_bound, boun
     return nh
 
 
-@njit(cache=True)
-def count_bad(pts, tv, tc, center, vseg, ends, ntri, code, area_bound, bound, floor2, out):
-    """Slots of the bad triangles left (``out``), for the report; returns their number."""
-    return _count_bad(pts, tv, tc, center, vseg, ends, ntri, code, area_bound, bound,
-                      floor2, out, np.zeros(3, dtype=np.int64))
-
-
 @njit(cache=True, _nrt=False)
-def _count_bad(pts, tv, tc, center, vseg, ends, ntri, code, area_bound, bound, floor2, out,
-               qstats):
+def count_bad(pts, tv, tc, center, vseg, ends, ntri, code, area_bound, bound, floor2, out,
+              qstats):
+    """Slots of the bad triangles left (``out``), for the report; returns their number.
+    ``qstats`` (3 zeros on entry): ``badness``'s counts, ``qstats[1]`` the triangles that
+    miss a bound but are left as they are below the size floor."""
     m = 0
     for t in range(ntri):
         if badness(pts, tv, tc, center, vseg, ends, t, code, area_bound, bound, floor2, qstats) >= 0:

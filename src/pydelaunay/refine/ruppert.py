@@ -266,10 +266,13 @@ def refine_mesh(I, code, area_bound, min_angle=0.0, max_steiner=None, snap=SNAP,
     skipped = (rstats[R_OUTSIDE] + rstats[R_BLOCKED] + rstats[R_COINCIDENT] + qstats[0]
                + qstats[1])
     nleft = 0
-    if stopped or skipped:
+    below = np.zeros(3, dtype=np.int64)
+    if stopped or skipped or floor2 > 0:
         nleft = count_bad(pts, tv, tc, center, vseg, ends, ntri, code, area_bound, bound,
-                          floor2, left)
+                          floor2, left, below)
     stats["refine_stopped_by_budget"] = bool(stopped)
+    # the triangles left below the size floor that miss the angle or the area bound
+    stats["refine_floor_left"] = int(below[1])
     I.stats.update(stats)
     record_splits(I, pts, nv, tv, tn, tc, vt, ntri, nv0, bend_v, bend_s, nbend)
     I.refine_center = center[:nv].copy()

@@ -15,6 +15,8 @@ import math
 import numpy as np
 from numba import njit
 
+from .quality import ratio_area
+
 EQUILATERAL = math.sqrt(3.0) / 4.0      # area of the equilateral triangle of unit edge
 
 
@@ -164,14 +166,17 @@ def shortest_edges(xy, tri, n):
 
 
 @njit(cache=True)
-def round_bounds(xy, tri, slots, static, hc, at, features, slope, rejected, left, ntri):
+def round_bounds(xy, tri, slots, static, hc, at, features, slope, rejected, left, ntri,
+                 floor2):
     """One size-field round's new area bound for each triangle ``tri`` (k, 3) of the slots
     ``slots`` and whether any triangle outside the slots ``left`` is too large.
 
     ``static``: the triangles' bounds without the field. ``hc``: the field at their
     centroids and ``at`` at the vertices (empty without a field). ``features``: the input
     vertices' feature sizes and ``slope`` ``grading - 1`` (empty and ignored without
-    grading). ``rejected``: the user's test's verdicts (empty without one). The size
+    grading). ``rejected``: the user's test's verdicts (empty without one). ``floor2``: the
+    squared size floor (0: none); a triangle below it is never refined, so it does not
+    count as too large (judged as ``quality.badness`` judges it). The size
     ``h`` of a triangle is the field at its centroid, with grading the smaller of that and
     the mean of its corners' graded sizes; a triangle larger than ``area_of_size(h)`` gets
     an optimistic bound, that of the largest size sampled on it (its corners and centroid),
@@ -224,7 +229,8 @@ def round_bounds(xy, tri, slots, static, hc, at, features, slope, rejected, left
         rej = rejected.size > 0 and rejected[t]
         if rej:
             big = True
-        if big and open_slot[slots[t]]:
+        if big and open_slot[slots[t]] and not (
+                floor2 > 0 and ratio_area(xy, p0, p1, p2)[2] < floor2):
             more = True
         if has_h and big:
             optimistic = min(static[t], EQUILATERAL * (hi[t] * hi[t]))

@@ -361,6 +361,7 @@ def small_mesh(points, seg, smark, vmark, holes, regions, convex_hull, refining,
     nleft = 0
     left = np.empty(0, dtype=np.int64)
     rounds = 0
+    floor_left = 0
     features = np.empty(0)
     if refining:
         code_t = state + np.int32(1)
@@ -501,9 +502,11 @@ def small_mesh(points, seg, smark, vmark, holes, regions, convex_hull, refining,
             skipped = (round_r[R_OUTSIDE] + round_r[R_BLOCKED] + round_r[R_COINCIDENT]
                        + qstats[0] + qstats[1])
             nleft = 0
-            if stopped_now or skipped:
+            below = np.zeros(3, dtype=np.int64)
+            if stopped_now or skipped or floor2 > 0:
                 nleft = count_bad(pts, tv, tc, center, vseg, ends, ntri, code, area_bound,
-                                  bound, floor2, left)
+                                  bound, floor2, left, below)
+            floor_left = below[1]           # (the last round's, as refine_domain keeps it)
             left = _grown(left, nleft)
             for i in range(cstats.shape[0]):        # (summed over the rounds)
                 cstats[i] += round_c[i]
@@ -531,7 +534,8 @@ def small_mesh(points, seg, smark, vmark, holes, regions, convex_hull, refining,
             hc = _filled(slots.shape[0] if size > 0 else 0, size)
             at = _filled(nv if size > 0 else 0, size)
             want_t, unmet = round_bounds(pts[:nv], tri, slots, static, hc, at, features,
-                                         slope, np.empty(0, dtype=np.bool_), left, ntri)
+                                         slope, np.empty(0, dtype=np.bool_), left, ntri,
+                                         fparams[1])
             if not unmet:
                 break
             if rounds == limits[3]:
@@ -659,8 +663,9 @@ def small_mesh(points, seg, smark, vmark, holes, regions, convex_hull, refining,
             j = refine_index[i]
             counts[o] = cstats[j] if j < nc else (rstats[j - nc] if j < nc + nr
                                                    else (0 if j == nc + nr else
-                                                         (rounds if j == nc + nr + 1
-                                                          else stopped)))
+                                                         (rounds if j == nc + nr + 1 else
+                                                          (stopped if j == nc + nr + 2
+                                                           else floor_left))))
             o += 1
     counts[o] = ntri - m - ghosts           # triangles_removed
     o += 1

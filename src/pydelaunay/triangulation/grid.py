@@ -62,11 +62,12 @@ def grid_triangulate(triangulate, vertices, segments, holes, regions, options):
     (the PSLG already unpacked)."""
     refinement_args(options.get("min_angle"), options.get("max_area"),
                     options.get("max_steiner"), options.get("conforming"), options.get("size"),
-                    options.get("grading"), "offcenter", options.get("unsuitable"))
+                    options.get("grading"), "offcenter", options.get("unsuitable"),
+                    options.get("min_size"))
     _check_bounds(options.get("max_area"), options.get("size"), regions)
     plain = dict(options)
     for name in ("min_angle", "max_area", "max_steiner", "size", "grading", "quadratic",
-                 "progress", "unsuitable", "_triangle_bounds"):
+                 "progress", "unsuitable", "min_size", "_triangle_bounds"):
         plain.pop(name, None)
     base = triangulate(vertices, segments, holes, regions, **plain)
     h = _spacings(base, options.get("max_area"), options.get("size"))

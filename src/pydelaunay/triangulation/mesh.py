@@ -80,6 +80,7 @@ class Mesh(_MeshChecks, Triangulation):
     snap = SNAP
     min_angle = None
     max_area = None
+    min_size = None         # the size floor refinement kept to
     size = None             # the SizeField refinement met (a callable on (k, 2) points)
     grading = None
     graded_features = None  # (vertices, feature sizes) of the unrefined input, for check()
@@ -92,7 +93,7 @@ class Mesh(_MeshChecks, Triangulation):
 
     def refine(self, min_angle=None, max_area=None, *, size=None, grading=None,
                insertion="offcenter", max_steiner=None, quadratic=False,
-               split_boundary=True, split_segments=True, unsuitable=None):
+               split_boundary=True, split_segments=True, unsuitable=None, min_size=None):
         """Refine this mesh further (Triangle's ``-r``): a new :class:`Mesh` of the same
         domain (vertices, subsegments with their markers, holes, regions) refined as
         :func:`triangulate` would.
@@ -129,7 +130,7 @@ class Mesh(_MeshChecks, Triangulation):
             boundary_count=boundary_count, snap=self.snap, min_angle=min_angle,
             max_area=max_area, max_steiner=max_steiner, size=size, grading=grading,
             insertion=insertion, quadratic=quadratic, split_boundary=split_boundary,
-            split_segments=split_segments, unsuitable=unsuitable,
+            split_segments=split_segments, unsuitable=unsuitable, min_size=min_size,
             conforming=self.conforming, _triangle_bounds=per_triangle)
 
     @property
@@ -180,7 +181,7 @@ def triangulate(vertices, segments=None, holes=None, regions=None, *, convex_hul
                 vertex_attributes=None, boundary_count=None, snap=SNAP, min_angle=None,
                 max_area=None, max_steiner=None, size=None, grading=None,
                 insertion="offcenter", quadratic=False, split_boundary=True, progress=None,
-                split_segments=True, unsuitable=None, _triangle_bounds=None):
+                split_segments=True, unsuitable=None, min_size=None, _triangle_bounds=None):
     """Constrained Delaunay triangulation of a planar straight-line graph, optionally
     refined into a quality mesh.
 
@@ -242,6 +243,13 @@ def triangulate(vertices, segments=None, holes=None, regions=None, *, convex_hul
     max_area : float, optional
         Refinement: no triangle larger than this; a region's own bound (the fourth column
         of ``regions``) applies where it is smaller.
+    min_size : float, optional
+        A size floor for refinement: a triangle whose shortest edge is shorter than this
+        is left as it is, whatever its angle or area (edges of the input and the splits of
+        segments near small input features may still be shorter). The triangles left below
+        the floor that miss the angle or the area bound are counted in
+        ``stats["refine_floor_left"]`` (no warning: the floor was asked for), and
+        ``check()`` exempts triangles below the floor from those bounds.
     max_steiner : int, optional
         The most vertices refinement may add (default: no limit up to 34 degrees,
         ``1000 * (vertices + segments) + 100000`` above). When it runs out, a
@@ -353,7 +361,7 @@ def triangulate(vertices, segments=None, holes=None, regions=None, *, convex_hul
             min_angle=min_angle, max_area=max_area, max_steiner=max_steiner, size=size,
             grading=grading, quadratic=quadratic, split_boundary=split_boundary,
             progress=progress, split_segments=split_segments, unsuitable=unsuitable,
-            _triangle_bounds=_triangle_bounds))
+            min_size=min_size, _triangle_bounds=_triangle_bounds))
     if not (isinstance(snap, (int, float)) and 0 <= snap < 0.01):
         raise ValueError(f"snap must be a number in [0, 0.01), got {snap!r}")
     pts = as_points(vertices, "vertices")
@@ -365,17 +373,18 @@ def triangulate(vertices, segments=None, holes=None, regions=None, *, convex_hul
         # one compiled call (mesh_small.py); None where the Python driver must run
         try:
             refining = refinement_args(min_angle, max_area, max_steiner, conforming, size,
-                                       grading, insertion, unsuitable)
+                                       grading, insertion, unsuitable, min_size)
         except (ValueError, TypeError):
             refining = None     # (the driver below raises, in its order)
         got = None if refining is None else small_triangulate(
             Mesh, pts, segments, holes, regions, vertex_markers, segment_markers,
             convex_hull, snap, refining, min_angle, max_area, max_steiner, insertion,
-            split_boundary, split_segments, size, grading)
+            split_boundary, split_segments, size, grading, min_size)
         if got is not None:
             mesh, nbad, first_bad, nsize, features = got
             _finish(mesh, False, snap, quadratic, refining, min_angle, max_area, insertion,
-                    grading, size, features, False, nbad, first_bad, max_steiner, nsize)
+                    grading, size, features, False, nbad, first_bad, max_steiner, nsize,
+                    min_size)
             return mesh
     internal = triangulate_vertices(pts, nseg)
     if internal.status in (SINGLE_POINT, ALL_COLLINEAR):
@@ -388,7 +397,7 @@ def triangulate(vertices, segments=None, holes=None, regions=None, *, convex_hul
     vattr = np.empty((n, 0)) if vertex_attributes is None else \
         np.asarray(vertex_attributes, dtype=np.float64).reshape(n, -1)
     refining = refinement_args(min_angle, max_area, max_steiner, conforming, size, grading,
-                               insertion, unsuitable) or _triangle_bounds is not None
+                               insertion, unsuitable, min_size) or _triangle_bounds is not None
     if refining:
         _check_refinable_extent(pts)
     split_boundary = bool(split_boundary and split_segments)
@@ -429,7 +438,7 @@ def triangulate(vertices, segments=None, holes=None, regions=None, *, convex_hul
                 internal, (state,) + tuple(classified[1:]), min_angle, max_area,
                 max_steiner, snap, n + nseg_in, insertion, size, grading, _triangle_bounds,
                 progress, split_boundary, unsuitable=unsuitable,
-                split_segments=split_segments)
+                split_segments=split_segments, min_size=min_size)
 
         refined, state, exhausted = run(classified[0])
         if conforming:
@@ -449,7 +458,7 @@ def triangulate(vertices, segments=None, holes=None, regions=None, *, convex_hul
     _finish(mesh, conforming, snap, quadratic, refining, min_angle, max_area, insertion,
             grading, size, getattr(internal, "graded_features", None), exhausted,
             0 if refined is None else int(refined.size), first_bad, max_steiner,
-            n + nseg_in)
+            n + nseg_in, min_size)
     if conforming and internal.unsplit.size:
         u = mesh.vertex_map[internal.labels[internal.unsplit]]
         mesh.unsplit_subsegments = u.astype(np.int32)
@@ -462,7 +471,8 @@ def triangulate(vertices, segments=None, holes=None, regions=None, *, convex_hul
 
 
 def _finish(mesh, conforming, snap, quadratic, refining, min_angle, max_area, insertion,
-            grading, size, graded_features, exhausted, nbad, first_bad, max_steiner, nsize):
+            grading, size, graded_features, exhausted, nbad, first_bad, max_steiner, nsize,
+            min_size=None):
     """What both drivers (the Python one and ``mesh_small``'s) add to the assembled mesh:
     the switches, quadratic nodes, the refinement's attributes and its warnings (``nbad``
     triangles left, the first near ``first_bad``)."""
@@ -477,6 +487,7 @@ def _finish(mesh, conforming, snap, quadratic, refining, min_angle, max_area, in
     if refining:
         mesh.min_angle = float(min_angle or 0.0)
         mesh.max_area = float(max_area) if max_area is not None else None
+        mesh.min_size = float(min_size) if min_size is not None else None
         mesh.insertion = insertion
         mesh.grading = None if grading is None else float(grading)
         mesh.graded_features = graded_features

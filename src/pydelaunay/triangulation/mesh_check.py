@@ -83,7 +83,8 @@ class _MeshChecks:
     def _check_quality(self):
         """Refinement's promise: the smallest angle of every triangle at least
         ``min_angle`` (up to rounding of the angle computation) unless it lies between two
-        subsegments (an input angle), every area within its bound."""
+        subsegments (an input angle), every area within its bound; a triangle whose
+        shortest edge is below the size floor (``min_size``) is exempt from both."""
         p = self.points[self.triangles]
         e = np.stack([p[:, 2] - p[:, 1], p[:, 0] - p[:, 2], p[:, 1] - p[:, 0]], axis=1)
         length = np.linalg.norm(e, axis=2)
@@ -96,7 +97,10 @@ class _MeshChecks:
         angle = np.degrees(np.arcsin(np.clip(2 * area / others[rows, k], -1, 1)))
         es = self.edge_segment
         forced = (es[rows, (k + 1) % 3] >= 0) & (es[rows, (k + 2) % 3] >= 0)
-        bad = np.nonzero((angle < self.min_angle * (1 - 1e-9)) & ~forced)[0]
+        # (the floor with a little slack: refinement compares squared lengths)
+        floor = np.zeros(len(k), dtype=bool) if self.min_size is None else \
+            length.min(axis=1) < self.min_size * (1 + 1e-9)
+        bad = np.nonzero((angle < self.min_angle * (1 - 1e-9)) & ~forced & ~floor)[0]
         if bad.size:
             # the shell rule of refinement: the shortest edge joins two points on two
             # segments meeting at a small angle, at one distance from where they meet
@@ -116,7 +120,7 @@ class _MeshChecks:
                              f"{angle[t]:.6g} degrees, below min_angle={self.min_angle}")
         bound = np.fmin(self.triangle_max_area, np.inf if self.max_area is None
                         else self.max_area)
-        over = np.nonzero(area > bound * (1 + 1e-9))[0]
+        over = np.nonzero((area > bound * (1 + 1e-9)) & ~floor)[0]
         if over.size:
             t = int(over[0])
             raise CheckError(f"check failed: triangle {t} has area {area[t]:.6g}, above its "
@@ -134,7 +138,7 @@ class _MeshChecks:
             if graded:
                 h = np.fmin(h, self._graded_sizes()[self.triangles].mean(axis=1))
             want = np.sqrt(3.0) / 4.0 * h * h
-            over = np.nonzero(area > want * (1 + 1e-9))[0]
+            over = np.nonzero((area > want * (1 + 1e-9)) & ~floor)[0]
             if over.size:
                 t = int(over[0])
                 raise CheckError(f"check failed: triangle {t} has area {area[t]:.6g}, above "

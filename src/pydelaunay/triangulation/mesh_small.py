@@ -43,7 +43,8 @@ def qualifies(n, nseg, conforming, fill, boundary_count, vertex_attributes, size
 
 def small_triangulate(cls, pts, segments, holes, regions, vertex_markers, segment_markers,
                       convex_hull, snap, refining, min_angle, max_area, max_steiner,
-                      insertion, split_boundary, split_segments, size=None, grading=None):
+                      insertion, split_boundary, split_segments, size=None, grading=None,
+                      min_size=None):
     """The :class:`Mesh` (``cls``) of a qualifying call, the count of bad triangles left,
     the centroid of the first, the input's vertices plus segments, and with grading the
     input's feature sizes (``Mesh.graded_features``); or ``None`` where
@@ -70,7 +71,8 @@ def small_triangulate(cls, pts, segments, holes, regions, vertex_markers, segmen
     if refining and max_steiner is None and needs_budget(min_angle, insertion, None):
         max_steiner = default_max_steiner(n + nseg_in)
     params = _params(angle, float(snap), insertion,
-                     0.0 if split_boundary else (1.0 if split_segments else 2.0))
+                     0.0 if split_boundary else (1.0 if split_segments else 2.0),
+                     0.0 if min_size is None else float(min_size) ** 2)
     counts, ints, floats = small_mesh(
         pts, seg, smark, vmark, hole_pts, reg4, bool(convex_hull), bool(refining), add_hull,
         float(snap), np.inf if max_area is None else float(max_area),
@@ -123,9 +125,9 @@ NO_REGIONS = np.empty((0, 4))
 
 
 @functools.lru_cache(maxsize=64)
-def _params(angle, snap, insertion, split):
+def _params(angle, snap, insertion, split, floor2):
     """The refinement kernel's ``params`` (``refine.ruppert.refine_mesh``'s)."""
-    return np.array([ratio_bound(angle), 0.0, 2.0 ** -180, snap, 0.0,
+    return np.array([ratio_bound(angle), floor2, 2.0 ** -180, snap, 0.0,
                      offcenter_constant(angle) if insertion == "offcenter" else 0.0,
                      1.0 if insertion == "centroid" else 0.0, split])
 
@@ -138,14 +140,14 @@ def _limits(parts_min, slots, new_vertices, rounds):
 def _refine_index():
     """The keys of ``stats`` after a small call without and with refinement, and for the
     latter where ``small_mesh`` finds each of ``refine_stats``'s values: an index into
-    ``[cstats | rstats | 0 | rounds | stopped]`` (probed with distinct values, so that the order
+    ``[cstats | rstats | 0 | rounds | stopped | floor_left]`` (probed with distinct values, so that the order
     and the choice of counters stay ``refine_stats``'s)."""
     nc = len(CONFORM_STATS)
     probe = refine_stats(np.arange(nc) + 10, np.arange(RSTATS_SIZE) + 10 + nc, -1)
     index = [v - 10 if v >= 10 else nc + RSTATS_SIZE for v in probe.values()]
     cdt = list(BUILD_STATS) + list(SEGMENT_STATS)
-    keys = list(probe) + ["refine_stopped_by_budget", "refine_rounds"]
-    index += [nc + RSTATS_SIZE + 2, nc + RSTATS_SIZE + 1]
+    keys = list(probe) + ["refine_stopped_by_budget", "refine_floor_left", "refine_rounds"]
+    index += [nc + RSTATS_SIZE + 2, nc + RSTATS_SIZE + 3, nc + RSTATS_SIZE + 1]
     return (tuple(cdt + ["triangles_removed"]),
             tuple(cdt + keys + ["triangles_removed"]), np.array(index, dtype=np.int64))
 

@@ -140,8 +140,12 @@ class SizeField:
 
 
 def refinement_args(min_angle, max_area, max_steiner, conforming, size=None, grading=None,
-                    insertion="offcenter", unsuitable=None):
+                    insertion="offcenter", unsuitable=None, min_size=None):
     """Validate the refinement switches; whether refinement was asked for."""
+    if min_size is not None and not (isinstance(min_size, numbers.Real)
+                                     and not isinstance(min_size, bool)
+                                     and np.isfinite(min_size) and min_size > 0):
+        raise ValueError(f"min_size must be a positive edge length, got {min_size!r}")
     if unsuitable is not None and not callable(unsuitable):
         raise ValueError("unsuitable must be a callable f(corners, areas) -> bool array, "
                          f"got {type(unsuitable).__name__}")
@@ -154,8 +158,9 @@ def refinement_args(min_angle, max_area, max_steiner, conforming, size=None, gra
                              f"{grading!r}")
     if min_angle is None and max_area is None and size is None and grading is None \
             and unsuitable is None:
-        if max_steiner is not None:
-            raise ValueError("max_steiner applies to refinement: give min_angle, max_area, "
+        if max_steiner is not None or min_size is not None:
+            name = "max_steiner" if max_steiner is not None else "min_size"
+            raise ValueError(f"{name} applies to refinement: give min_angle, max_area, "
                              "size, grading or unsuitable")
         return False
     if min_angle is not None:
@@ -197,8 +202,10 @@ def _feature_sizes(I, code):
 class _Rounds:
     """The bound table and the size-field evaluation between rounds."""
 
-    def __init__(self, I, code, bound, field, grading, static_of_triangle, unsuitable=None):
+    def __init__(self, I, code, bound, field, grading, static_of_triangle, unsuitable=None,
+                 floor2=0.0):
         self.I = I
+        self.floor2 = floor2
         self.unsuitable = unsuitable
         self.field = field
         self.grading = grading
@@ -239,7 +246,8 @@ class _Rounds:
             rejected = _unsuitable_of(self.unsuitable, xy[tri], triangle_areas(xy, tri))
         want, more = round_bounds(xy, tri, slots, static, hc, at, features,
                                   1.0 if self.grading is None else float(self.grading) - 1.0,
-                                  rejected, np.asarray(left, dtype=np.int64), I.ntri)
+                                  rejected, np.asarray(left, dtype=np.int64), I.ntri,
+                                  self.floor2)
         if not first and not more:
             return None
         base = self.bound.size
@@ -269,12 +277,14 @@ def _reporter(progress, base, r):
 
 def refine_domain(I, classified, min_angle, max_area, max_steiner, snap, nsize,
                   insertion="offcenter", size=None, grading=None, triangle_bounds=None,
-                  progress=None, split_boundary=True, unsuitable=None, split_segments=True):
+                  progress=None, split_boundary=True, unsuitable=None, split_segments=True,
+                  min_size=None):
     """Refine ``I`` in its domain (``classified`` as ``mesh._classify`` gives it): the slots
     of the bad triangles left, the state of every refined slot, and whether the size-field
     rounds ran out (``MAX_ROUNDS``). ``unsuitable``: the user's test (see the module
     header); without ``max_steiner`` it gets :func:`default_max_steiner`, so that a test
-    that never passes stops."""
+    that never passes stops. ``min_size``: the size floor (a triangle whose shortest edge
+    is shorter is left as it is)."""
     state, _attr, area_c, _eff, _esc = classified
     # code: 0 removed; 1 + state otherwise (1: no region, 3 + r: region r)
     code = state.astype(np.int32)
@@ -290,7 +300,8 @@ def refine_domain(I, classified, min_angle, max_area, max_steiner, snap, nsize,
     rounds = None
     if field is not None or grading is not None or triangle_bounds is not None or \
             unsuitable is not None:
-        rounds = _Rounds(I, code, bound, field, grading, triangle_bounds, unsuitable)
+        rounds = _Rounds(I, code, bound, field, grading, triangle_bounds, unsuitable,
+                         0.0 if min_size is None else float(min_size) ** 2)
         code = rounds.retable(code, first=True)
         bound = rounds.bound
     total = {}
@@ -302,6 +313,7 @@ def refine_domain(I, classified, min_angle, max_area, max_steiner, snap, nsize,
         budget = None if max_steiner is None else max(0, max_steiner - (I.nv - nv0))
         report = None if progress is None else _reporter(progress, I.nv - nv0, done_rounds)
         stats, left, code = refine_mesh(I, code, bound, min_angle or 0.0, budget, snap,
+                                        floor=0.0 if min_size is None else float(min_size),
                                         insertion=insertion, progress=report,
                                         split_boundary=split_boundary,
                                         split_segments=split_segments)
@@ -311,6 +323,7 @@ def refine_domain(I, classified, min_angle, max_area, max_steiner, snap, nsize,
         for k, v in stats.items():
             total[k] = (total.get(k, 0) + v) if not isinstance(v, bool) else \
                 (total.get(k, False) or v)
+        total["refine_floor_left"] = stats["refine_floor_left"]     # (the last round's)
         if rounds is None or stats["refine_stopped_by_budget"]:
             break
         new = rounds.retable(code, first=False, left=left)

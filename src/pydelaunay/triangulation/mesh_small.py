@@ -2,8 +2,6 @@
 which calls qualify, and the :class:`Mesh` built from the kernel's arrays exactly as
 ``mesh_assemble._assemble`` builds it from the Python driver's."""
 import functools
-import math
-import numbers
 
 import numpy as np
 
@@ -17,7 +15,7 @@ from ..refine.kernel import RSTATS_SIZE
 from ..refine.small import HEADER, SEEDS, small_mesh
 from .mesh_input import _int_table, _tables
 from . import refinement
-from .refinement import default_max_steiner, needs_budget
+from .refinement import default_max_steiner, is_length, needs_budget
 
 # the most vertices plus segments of a call taken by the one compiled call, and the most
 # new vertices its area bounds may ask for: beyond them the Python between the kernels is a
@@ -32,8 +30,7 @@ def qualifies(n, nseg, conforming, fill, boundary_count, vertex_attributes, size
     ``small_mesh`` handles (an angle above 34 degrees warns on validation, and the warning
     must not be given twice when the call falls back; a size field only as a number, with
     or without grading)."""
-    constant = size is None or (isinstance(size, numbers.Real) and not isinstance(size, bool)
-                                and math.isfinite(size) and size > 0)
+    constant = size is None or is_length(size)
     return (n + nseg <= SMALL_MAX and n < cdt.PARALLEL_MIN and not conforming
             and fill is None and boundary_count is None and vertex_attributes is None
             and constant and unsuitable is None and progress is None

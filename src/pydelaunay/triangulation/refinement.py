@@ -29,6 +29,13 @@ _NONE = np.empty(0)           # no size field or no grading (round_bounds' empty
 _NO_VERDICTS = np.empty(0, dtype=np.bool_)
 
 
+def is_length(value):
+    """Whether ``value`` is a positive finite edge length (a real number, not a bool): a
+    constant ``size``, a ``min_size``."""
+    return isinstance(value, numbers.Real) and not isinstance(value, bool) and \
+        bool(np.isfinite(value)) and value > 0
+
+
 def default_max_steiner(nsize):
     """The Steiner budget when none is given but one is needed (see :func:`needs_budget`),
     for ``nsize`` input vertices and segments."""
@@ -93,7 +100,7 @@ class SizeField:
         self.func = None
         self.background = None
         if isinstance(size, numbers.Real) and not isinstance(size, bool):
-            if not (np.isfinite(size) and size > 0):
+            if not is_length(size):
                 raise ValueError(f"size must be a positive edge length, got {size!r}")
             self.const = float(size)
         elif callable(size):
@@ -142,9 +149,7 @@ class SizeField:
 def refinement_args(min_angle, max_area, max_steiner, conforming, size=None, grading=None,
                     insertion="offcenter", unsuitable=None, min_size=None):
     """Validate the refinement switches; whether refinement was asked for."""
-    if min_size is not None and not (isinstance(min_size, numbers.Real)
-                                     and not isinstance(min_size, bool)
-                                     and np.isfinite(min_size) and min_size > 0):
+    if min_size is not None and not is_length(min_size):
         raise ValueError(f"min_size must be a positive edge length, got {min_size!r}")
     if unsuitable is not None and not callable(unsuitable):
         raise ValueError("unsuitable must be a callable f(corners, areas) -> bool array, "

@@ -134,3 +134,25 @@ def test_refinement_refuses_extents_beyond_its_floating_point_range(scale):
     pd.triangulate(p).check()
     with pytest.raises(ValueError, match="scale the input by a power of two"):
         pd.triangulate(p, min_angle=30)
+
+
+def test_grid_cells_run_on_the_calls_workers(monkeypatch):
+    """The calls of triangulate that insertion="grid" makes inherit the threads the call
+    asked for (they do not reset them to all cores)."""
+    from pydelaunay.constrain import cdt
+    from pydelaunay.triangulation import mesh as mesh_module
+    seen = []
+    real = mesh_module.small_triangulate
+
+    def spied(*args, **kwargs):
+        seen.append(cdt.CALL_WORKERS.get())
+        return real(*args, **kwargs)
+    monkeypatch.setattr(mesh_module, "small_triangulate", spied)
+    sq = np.array([[0, 0], [1, 0], [1, 1], [0, 1]], dtype=float)
+    sides = [[0, 1], [1, 2], [2, 3], [3, 0]]
+    for workers in (1, 2, None):
+        seen.clear()
+        mesh = pd.triangulate(sq, sides, min_angle=20, max_area=0.01, insertion="grid",
+                              workers=workers)
+        mesh.check()
+        assert len(seen) == 2 and set(seen) == {workers}

@@ -237,3 +237,40 @@ def test_a_graded_mesh_from_the_compiled_call_meets_its_graded_field(spy):
     plain.stats = dict(plain.stats, refine_size_rounds_exhausted=False)
     with pytest.raises(pd.CheckError, match="size field"):
         plain.check()
+
+
+def test_plain_arrays_are_read_but_neither_written_nor_kept(spy):
+    """A C-contiguous float64 vertex array and int64 segments go to the compiled call as
+    they are: the call leaves them as they were and the mesh shares no memory with them."""
+    v = RING.copy()
+    s = np.array(RINGS, dtype=np.int64)
+    v0, s0 = v.copy(), s.copy()
+    mesh = pd.triangulate(v, s, min_angle=30, max_area=0.05)
+    assert spy == [0]
+    assert np.array_equal(v, v0) and np.array_equal(s, s0)
+    for name, value in vars(mesh).items():
+        if isinstance(value, np.ndarray):
+            assert not np.shares_memory(value, v) and not np.shares_memory(value, s), name
+    points = mesh.points.copy()
+    v[:] = 0.0
+    s[:] = 0
+    assert np.array_equal(mesh.points, points)
+    mesh.check()
+
+
+@pytest.mark.parametrize("bad", [np.nan, np.inf, -np.inf])
+def test_a_plain_array_with_a_non_finite_coordinate_is_refused_by_row(spy, bad):
+    v = RING.copy()
+    v[5, 1] = bad
+    with pytest.raises(ValueError, match=r"vertices\[5\] = .* is not finite"):
+        pd.triangulate(v, RINGS, min_angle=30)
+    assert spy == []
+
+
+def test_huge_coordinates_in_a_plain_array_give_no_warning():
+    v = RING * 2.0 ** 1020            # finite; their sum would overflow
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        mesh = pd.triangulate(v, RINGS)
+    mesh.check()
+    assert np.array_equal(mesh.points[:len(v)], v)

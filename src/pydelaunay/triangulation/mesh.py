@@ -14,7 +14,7 @@ from .domain import DomainWarning, _centroid, _classify
 from .mesh_assemble import _assemble
 from .mesh_check import _MeshChecks
 from .mesh_finish import _finish
-from .mesh_small import qualifies, small_triangulate
+from .mesh_small import plain_points, qualifies, small_triangulate
 from .mesh_input import (_check_refinable_extent, _int_table, _segments, _tables,
                          _with_hull_segments)
 from .points import Triangulation, _workers, as_points
@@ -160,7 +160,11 @@ def _with_workers(f):
     of every step of the call (``constrain.cdt.CALL_WORKERS``)."""
     @functools.wraps(f)
     def run(*args, workers=None, **kwargs):
-        token = CALL_WORKERS.set(None if workers is None else _workers(workers))
+        if workers is None:
+            # (the threads of an enclosing call, such as insertion="grid"'s calls of its
+            # cells: all cores at the top level)
+            return f(*args, **kwargs)
+        token = CALL_WORKERS.set(_workers(workers))
         try:
             return f(*args, **kwargs)
         finally:
@@ -319,7 +323,7 @@ def triangulate(vertices, segments=None, holes=None, regions=None, *, convex_hul
     -------
     Mesh
     """
-    if hasattr(vertices, "vertices"):
+    if type(vertices) is not np.ndarray and hasattr(vertices, "vertices"):
         src = vertices
         vertices = src.vertices
         if getattr(src, "boundary_count", None) is not None:
@@ -357,7 +361,12 @@ def triangulate(vertices, segments=None, holes=None, regions=None, *, convex_hul
             min_size=min_size, _triangle_bounds=_triangle_bounds))
     if not (isinstance(snap, (int, float)) and 0 <= snap < 0.01):
         raise ValueError(f"snap must be a number in [0, 0.01), got {snap!r}")
-    pts = as_points(vertices, "vertices")
+    # (a plain float64 array is read as it is by the compiled call of small calls, which
+    # neither writes nor keeps it; it is validated and copied where the Python driver runs)
+    pts = plain_points(vertices)
+    plain = pts is not None
+    if not plain:
+        pts = as_points(vertices, "vertices")
     n = pts.shape[0]
     nseg = 0 if segments is None else len(segments)
     if SMALL_CALLS and qualifies(n, nseg, conforming, fill, boundary_count, vertex_attributes,
@@ -379,6 +388,8 @@ def triangulate(vertices, segments=None, holes=None, regions=None, *, convex_hul
                     grading, size, features, False, nbad, first_bad, max_steiner, nsize,
                     min_size)
             return mesh
+    if plain:
+        pts = as_points(vertices, "vertices")
     internal = triangulate_vertices(pts, nseg)
     if internal.status in (SINGLE_POINT, ALL_COLLINEAR):
         raise ValueError("the vertices are all collinear (or coincide): no triangle exists")

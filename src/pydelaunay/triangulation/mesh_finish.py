@@ -21,8 +21,7 @@ def _finish(mesh, conforming, snap, quadratic, refining, min_angle, max_area, in
     """What both drivers (the Python one and ``mesh_small``'s) add to the assembled mesh:
     the switches, quadratic nodes, the refinement's attributes and its warnings (``nbad``
     triangles left, the first near ``first_bad``)."""
-    mesh.conforming = bool(conforming)
-    mesh.snap = float(snap)
+    mesh.__dict__.update(conforming=bool(conforming), snap=float(snap))
     if quadratic:
         from .quadratic import mid_edge_nodes
         (mesh.points6, mesh.triangles6, mesh.vertex_markers6,
@@ -30,25 +29,26 @@ def _finish(mesh, conforming, snap, quadratic, refining, min_angle, max_area, in
             mesh.points, mesh.triangles, mesh.edge_segment, mesh.segment_markers,
             mesh.vertex_markers, mesh.vertex_attributes)
     if refining:
-        mesh.min_angle = float(min_angle or 0.0)
-        mesh.max_area = float(max_area) if max_area is not None else None
-        mesh.min_size = float(min_size) if min_size is not None else None
-        mesh.insertion = insertion
-        mesh.grading = None if grading is None else float(grading)
-        mesh.graded_features = graded_features
+        mesh.__dict__.update(
+            min_angle=float(min_angle or 0.0),
+            max_area=float(max_area) if max_area is not None else None,
+            min_size=float(min_size) if min_size is not None else None,
+            insertion=insertion, grading=None if grading is None else float(grading),
+            graded_features=graded_features)
         if size is not None:
             from .refinement import SizeField
             mesh.size = SizeField(size)
-        mesh.stats["refine_size_rounds_exhausted"] = bool(exhausted)
+        stats = mesh.stats
+        stats["refine_size_rounds_exhausted"] = bool(exhausted)
         # (stacklevel: the caller of triangulate, past _with_workers's wrapper)
         if exhausted:
             warnings.warn(f"refinement: the size field still asks for smaller triangles "
                           f"after {mesh.stats['refine_rounds']} rounds; stopped there",
                           DomainWarning, stacklevel=4)
-        mesh.stats["refine_bad_left"] = nbad
+        stats["refine_bad_left"] = nbad
         if nbad:
             why = _budget_reason(max_steiner, nsize) \
-                if mesh.stats["refine_stopped_by_budget"] else \
+                if stats["refine_stopped_by_budget"] else \
                 "left triangles it could not refine (a centre outside the domain or on a " \
                 "vertex, or a split that would chase a small input angle into its corner)"
             warnings.warn(f"refinement {why}: {nbad} triangle(s) still miss the "

@@ -22,6 +22,7 @@ from .refinement import default_max_steiner, is_length, needs_budget
 # small share of the time
 SMALL_MAX = 5_000
 SMALL_NEW_VERTICES = 20_000
+F64, I64 = np.dtype(np.float64), np.dtype(np.int64)
 
 
 def qualifies(n, nseg, conforming, fill, boundary_count, vertex_attributes, size, grading,
@@ -38,6 +39,26 @@ def qualifies(n, nseg, conforming, fill, boundary_count, vertex_attributes, size
             and (min_angle is None or min_angle <= 34))
 
 
+def plain_points(vertices):
+    """``vertices`` itself when it is a C-contiguous float64 (n, 2) numpy array of finite
+    numbers with n >= 1 (the compiled call reads it as it is: it writes nothing into its
+    inputs and keeps none of them), else None (``as_points`` validates and copies it)."""
+    if (type(vertices) is np.ndarray and vertices.dtype is F64 and vertices.ndim == 2
+            and vertices.shape[1] == 2 and vertices.shape[0] and vertices.flags.c_contiguous
+            and np.isfinite(vertices).all()):
+        return vertices
+    return None
+
+
+def _plain_segments(segments):
+    """The validated segments (s, 2) int64, without a copy where they already are such an
+    array (the compiled call only reads them)."""
+    if (type(segments) is np.ndarray and segments.dtype is I64 and segments.ndim == 2
+            and segments.shape[1] == 2 and segments.flags.c_contiguous):
+        return segments
+    return _int_table(segments if segments is not None else [], "segments", 2)
+
+
 def small_triangulate(cls, pts, segments, holes, regions, vertex_markers, segment_markers,
                       convex_hull, snap, refining, min_angle, max_area, max_steiner,
                       insertion, split_boundary, split_segments, size=None, grading=None,
@@ -49,9 +70,14 @@ def small_triangulate(cls, pts, segments, holes, regions, vertex_markers, segmen
     error here falls back to it, so that the errors come in its order)."""
     n = pts.shape[0]
     try:
-        seg = _int_table(segments if segments is not None else [], "segments", 2).copy()
-        hole_pts, region_rows, vmark, smark = _tables(holes, regions, vertex_markers,
-                                                      segment_markers, n, seg.shape[0])
+        seg = _plain_segments(segments)
+        if holes is None and regions is None and vertex_markers is None \
+                and segment_markers is None:
+            hole_pts, region_rows = np.empty((0, 2)), np.empty((0, 3))
+            vmark, smark = np.zeros(n, dtype=np.int32), np.ones(seg.shape[0], dtype=np.int32)
+        else:
+            hole_pts, region_rows, vmark, smark = _tables(holes, regions, vertex_markers,
+                                                          segment_markers, n, seg.shape[0])
     except (ValueError, TypeError):
         return None
     nseg_in = seg.shape[0]
@@ -77,38 +103,44 @@ def small_triangulate(cls, pts, segments, holes, regions, vertex_markers, segmen
         _limits(parts.PARTS_MIN, extract.PARALLEL_MIN, SMALL_NEW_VERTICES,
                 refinement.MAX_ROUNDS),
         0.0 if size is None else float(size), -1.0 if grading is None else grading - 1.0)
-    if counts[0]:
+    head = counts[:HEADER].tolist()
+    if head[0]:
         return None
-    (_, m, k, nh, N, nrep, ns, nb, nleft, stopped, nstats, nf) = counts[:HEADER].tolist()
-    stats = dict(zip(REFINE_KEYS if refining else CDT_KEYS,
-                     counts[HEADER:HEADER + nstats].tolist()))
+    (_, m, k, nh, N, nrep, ns, nb, nleft, stopped, nstats, nf) = head
+    values = counts[HEADER:HEADER + nstats].tolist()
     if refining:
-        stats["refine_stopped_by_budget"] = bool(stopped)
-    pieces = counts[HEADER + nstats:]
-    # (views: one reshape per shape, then slices)
-    triangles, neighbors, edge_segment = ints[:9 * m].reshape(3, m, 3)
+        # (refine_stopped_by_budget a bool; _finish adds its two keys after these)
+        values[STOPPED_AT] = bool(stopped)
+        stats = dict(zip(REFINE_KEYS, values))
+    else:
+        stats = dict(zip(CDT_KEYS, values))
+    # (views: one reshape per shape, then indexing, cheaper than unpacking an array)
+    blocks = ints[:9 * m].reshape(3, m, 3)
     o = 9 * m
     npairs = k + (N - n) + ns + nb
     pairs = ints[o:o + 2 * npairs].reshape(npairs, 2)
-    subsegments, intersections = pairs[:k], pairs[k:k + N - n]
-    input_segments, bends = pairs[k + N - n:npairs - nb], pairs[npairs - nb:]
     o += 2 * npairs
-    origin, segment_markers, hull = ints[o:o + k], ints[o + k:o + 2 * k], \
-        ints[o + 2 * k:o + 2 * k + nh]
-    o += 2 * k + nh
-    vertex_markers, vertex_map, steiner = ints[o:o + N], ints[o + N:o + 2 * N], \
-        ints[o + 2 * N:o + 3 * N - n]
-    repeated = ints[o + 3 * N - n:]
+    marks = ints[o:o + 2 * k].reshape(2, k)
+    o += 2 * k
+    hull = ints[o:o + nh]
+    o += nh
+    vertex_rows = ints[o:o + 2 * N].reshape(2, N)
+    o += 2 * N
     points = floats[:2 * N].reshape(N, 2)
-    attr, area = floats[2 * N:2 * N + m], floats[2 * N + m:2 * N + 2 * m]
-    mesh = cls(points, triangles, neighbors, hull, vertex_map, stats,
-               segments=subsegments, segment_markers=segment_markers, segment_origin=origin,
-               edge_segment=edge_segment, vertex_markers=vertex_markers,
-               vertex_attributes=np.empty((n, 0)), triangle_attributes=attr,
-               triangle_max_area=area, steiner=steiner, intersections=intersections,
-               duplicate_segments=repeated, holes=hole_pts.copy(), regions=region_rows,
-               convex_hull=bool(convex_hull), fill=None, input_segments=input_segments,
-               bends=bends, _pieces=pieces)
+    by_triangle = floats[2 * N:2 * N + 2 * m].reshape(2, m)
+    mesh = cls.__new__(cls)
+    # (Mesh.__init__'s attributes, set at once: tests/test_small_path.py checks that they
+    # are the Python driver's, name for name)
+    mesh.__dict__.update(
+        points=points, triangles=blocks[0], neighbors=blocks[1], hull=hull,
+        vertex_map=vertex_rows[1], dimension=2, stats=stats, _edges=None,
+        algorithm="constrained", segments=pairs[:k], segment_markers=marks[1],
+        segment_origin=marks[0], edge_segment=blocks[2], vertex_markers=vertex_rows[0],
+        vertex_attributes=np.empty((n, 0)), triangle_attributes=by_triangle[0],
+        triangle_max_area=by_triangle[1], steiner=ints[o:o + N - n], intersections=pairs[k:k + N - n],
+        duplicate_segments=ints[o + N - n:], holes=hole_pts.copy(), regions=region_rows,
+        convex_hull=bool(convex_hull), fill=None, input_segments=pairs[k + N - n:npairs - nb],
+        bends=pairs[npairs - nb:], _pieces=counts[HEADER + nstats:])
     o = 2 * N + 2 * m
     features = None
     if grading is not None:
@@ -150,3 +182,4 @@ def _refine_index():
 
 
 CDT_KEYS, REFINE_KEYS, REFINE_INDEX = _refine_index()
+STOPPED_AT = REFINE_KEYS.index("refine_stopped_by_budget")

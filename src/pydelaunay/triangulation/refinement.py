@@ -14,6 +14,7 @@ bound). With ``grading`` the field is first limited so that it grows by at most
 ``triunsuitable``, the ``-u`` switch) works the same way: every triangle it rejects gets
 half its own area as its bound, and rounds repeat until it rejects none.
 """
+import math
 import numbers
 import warnings
 
@@ -29,11 +30,25 @@ _NONE = np.empty(0)           # no size field or no grading (round_bounds' empty
 _NO_VERDICTS = np.empty(0, dtype=np.bool_)
 
 
+def is_finite_real(value):
+    """Whether ``value`` is a real number (bools included, as ``numbers.Real``) with a finite
+    double."""
+    # (float and int first: the abstract-class test and numpy's isfinite cost a small call
+    # a microsecond or two)
+    if type(value) is float:
+        return math.isfinite(value)
+    try:
+        if type(value) is int or isinstance(value, numbers.Real):
+            return math.isfinite(float(value))
+    except OverflowError:           # (an int beyond the doubles)
+        pass
+    return False
+
+
 def is_length(value):
     """Whether ``value`` is a positive finite edge length (a real number, not a bool): a
     constant ``size``, a ``min_size``."""
-    return isinstance(value, numbers.Real) and not isinstance(value, bool) and \
-        bool(np.isfinite(value)) and value > 0
+    return not isinstance(value, bool) and is_finite_real(value) and value > 0
 
 
 def default_max_steiner(nsize):
@@ -158,7 +173,7 @@ def refinement_args(min_angle, max_area, max_steiner, conforming, size=None, gra
         raise ValueError(f"insertion must be one of {', '.join(INSERTIONS)}; got "
                          f"{insertion!r}")
     if grading is not None:
-        if not (isinstance(grading, numbers.Real) and np.isfinite(grading) and grading > 1):
+        if not (is_finite_real(grading) and grading > 1):
             raise ValueError(f"grading must be a growth factor > 1 (for example 1.5), got "
                              f"{grading!r}")
     if min_angle is None and max_area is None and size is None and grading is None \
@@ -169,8 +184,7 @@ def refinement_args(min_angle, max_area, max_steiner, conforming, size=None, gra
                              "size, grading or unsuitable")
         return False
     if min_angle is not None:
-        if not isinstance(min_angle, numbers.Real) or not np.isfinite(min_angle) \
-                or min_angle < 0:
+        if not is_finite_real(min_angle) or min_angle < 0:
             raise ValueError(f"min_angle must be a number of degrees >= 0, got {min_angle!r}")
         if min_angle >= 60:
             raise ValueError(f"min_angle={min_angle}: no triangulation has all angles of 60 "
@@ -181,8 +195,7 @@ def refinement_args(min_angle, max_area, max_steiner, conforming, size=None, gra
             warnings.warn(f"min_angle={min_angle} is above the ~33.8 degrees refinement "
                           "reaches in practice: it may stop only at max_steiner",
                           DomainWarning, stacklevel=3)
-    if max_area is not None and not (isinstance(max_area, numbers.Real)
-                                     and np.isfinite(max_area) and max_area > 0):
+    if max_area is not None and not (is_finite_real(max_area) and max_area > 0):
         raise ValueError(f"max_area must be a positive number, got {max_area!r}")
     if max_steiner is not None and not (isinstance(max_steiner, numbers.Integral)
                                         and max_steiner >= 0):

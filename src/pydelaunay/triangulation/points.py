@@ -8,6 +8,7 @@ from ..build.incremental import (ALL_COLLINEAR, OK, SINGLE_POINT, STAT_NAMES,
                                 triangulate_sorted)
 from ..build.order import gather_rows, insertion_order
 from ..build import parallel
+from ..build.small_points import SMALL_POINTS, small_delaunay
 from ..mesh.validate import LEVELS, check_triangulation
 from .derived import _Derived
 from .dynamic import _Dynamic
@@ -234,6 +235,10 @@ def _low_dimension(points, status, stats):
     return Triangulation(points, empty, empty.copy(), hull, vm, 1, stats, edges)
 
 
+# small point sets in one compiled call (build/small_points.py; False: the Python path,
+# which gives the same result)
+SMALL_CALLS = True
+
 ALGORITHMS = ("incremental", "dag", "bowyer-watson", "divide-conquer", "sweephull", "flip",
               "lifting", "brute")
 
@@ -254,6 +259,22 @@ def _run_incremental(pts):
     hits = np.nonzero(dup_of >= 0)[0]
     dup_rows[order[hits]] = order[dup_of[hits]]
     return status, triangles, neighbors, hull, dup_rows, stats
+
+
+def _small_incremental(pts):
+    """The default algorithm's :class:`Triangulation` of a small point set from one compiled
+    call (``build/small_points.py``), the same as ``_run_incremental`` and ``_finish``
+    give; None where they must run (duplicates, collinear input, coordinates that need the
+    predicates for any input)."""
+    status, triangles, neighbors, hull, counters = small_delaunay(pts)
+    if status != OK:
+        return None
+    stats = dict(zip(STAT_NAMES, counters.tolist()))
+    stats["triangles_destroyed"] = stats["triangles_created"] - triangles.shape[0] \
+        - hull.shape[0]
+    # (the hull already starts at its smallest vertex, as _finish turns it)
+    return Triangulation(pts, triangles, neighbors, hull,
+                         np.arange(pts.shape[0], dtype=np.int32), 2, stats)
 
 
 def _algorithm(name):
@@ -348,6 +369,10 @@ def delaunay(points, algorithm=None, workers=None):
     # a small call several microseconds)
     workers = None if workers is None else _workers(workers)
     pts = as_points(points)
+    if SMALL_CALLS and pts.shape[0] <= SMALL_POINTS and algorithm in (None, "incremental"):
+        tri = _small_incremental(pts)
+        if tri is not None:
+            return tri
     if algorithm is None:
         algorithm = "divide-conquer" if pts.shape[0] >= parallel.PARALLEL_MIN and \
             (workers or _workers(None)) > 1 else "incremental"

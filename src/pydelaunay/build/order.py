@@ -95,7 +95,7 @@ def point_bounds(points, lo, hi):
     return xmin, xmax, ymin, ymax, low, high
 
 
-@njit(cache=True)
+@njit(cache=True, _nrt=False)
 def brio_keys(points, seed, keys):
     """Write sort keys ``(round << 2 b) | hilbert_b`` (uint32) for every row of finite
     ``points`` into ``keys``.

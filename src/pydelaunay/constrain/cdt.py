@@ -58,7 +58,7 @@ class Internal:
     segment_ends: np.ndarray = None   # (s, 2) each segment's endpoints, internal ids
 
 
-@njit(cache=True)
+@njit(cache=True, _nrt=False)
 def check_segments(seg, n, dup_rows, key):
     """``(code, row)`` of the first bad segment (1: index out of range, 2: zero length after
     merging duplicates), else ``(0, 0)``; fills ``key`` with the undirected vertex pair."""

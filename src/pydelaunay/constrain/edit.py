@@ -112,7 +112,7 @@ def c_split_edge(tv, tn, tc, vt, c, v, t3, t4):
                 vt[w] = 4 * s + q
 
 
-@njit(cache=True)
+@njit(cache=True, _nrt=False)
 def vertex_corners(tv, ntri, nv, vt):
     """Fill ``vt`` (``nv`` entries, -1 for vertices in no triangle) from ``tv``."""
     for v in range(nv):

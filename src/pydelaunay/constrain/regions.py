@@ -72,7 +72,7 @@ def component_edges(tv, tn, tc, ntri, comp, out):
     return m
 
 
-@njit(cache=True)
+@njit(cache=True, _nrt=False)
 def is_ghost(tv, t):
     return tv[4 * t] == GHOST or tv[4 * t + 1] == GHOST or tv[4 * t + 2] == GHOST
 
@@ -219,7 +219,7 @@ def flood_outside(tv, tn, tc, ntri, ghost, state, value, queue):
                      lambda: _flood_plain(tv, tn, tc, far, state, value, other), True)
 
 
-@njit(cache=True)
+@njit(cache=True, _nrt=False)
 def first_ghost(tv, ntri):
     """The first ghost slot (there is one in every triangulation of three or more points)."""
     for t in range(ntri):
@@ -228,7 +228,7 @@ def first_ghost(tv, ntri):
     return -1
 
 
-@njit(cache=True)
+@njit(cache=True, _nrt=False)
 def crossing_segments(bends, n, out):
     """``out[v - n]``: the first two segments recorded (in ``bends`` order: vertex, segment)
     at each added vertex ``v >= n``; -1 where fewer."""

@@ -242,7 +242,7 @@ def round_bounds(xy, tri, slots, static, hc, at, features, slope, rejected, left
     return want, more
 
 
-@njit(cache=True)
+@njit(cache=True, _nrt=False)
 def area_over_bound(pts, tv, ntri, code, area_bound):
     """The sum of area / bound over the finite triangles of the domain (code > 0) whose
     bound is finite, in one pass over the internal arrays (for the room estimate)."""

@@ -22,36 +22,30 @@ import math
 import numpy as np
 from numba import njit
 
-from ..build.incremental import OK, points_are_ordinary, triangulate_ordinary
+from ..build.incremental import OK, points_are_ordinary
 from ..build.order import RUN_LIMIT, _gather, brio_keys, radix_argsort, refine_runs
-from ..constrain.cdt import _work_items, check_segments
+from ..constrain.cdt import _work_items
 from ..constrain.conform import STAT_NAMES as CONFORM_STATS
 from ..constrain.conform import STACK_FULL, TOO_MANY_STEINER
-from ..constrain.edit import NEED_ROOM, vertex_corners
+from ..constrain.edit import NEED_ROOM
 from ..build.incremental import STAT_NAMES as BUILD_STATS
 from ..constrain.crossing import STAT_NAMES as SEGMENT_STATS
-from ..constrain.extract import _fill_half, _first_rows, _number_half, _place_half, first_real
-from ..constrain.regions import (_flood_plain, crossing_segments, first_ghost, flood,
-                                 hull_loop, is_ghost, locate_seeds_ordinary)
-from ..constrain.segments import insert_segments_ordinary
-from .kernel import (R_BLOCKED, R_COINCIDENT, R_OUTSIDE, R_QUEUE, RESERVE, RSTATS_SIZE,
-                     _initial_queue, count_bad, refine_ordinary)
+from ..constrain.extract import _number_half
+from ..constrain.regions import hull_loop
+from .kernel import R_QUEUE, RESERVE, RSTATS_SIZE, _initial_queue, refine_ordinary
 from .queue import BUMP, COUNTS, ENTRY, QHEAD_SIZE
 from .ruppert import MIN_ROOM, _subsegment_queue
 from .size import area_over_bound, kept_slots, round_bounds, shortest_edges
+# (the steps that give up, by name, for tests: ``small_stages`` defines them)
+from .small_stages import (GAVE_UP_BUILD, GAVE_UP_DUPLICATES, GAVE_UP_EMPTY,  # noqa: F401
+                           GAVE_UP_EXTENT, GAVE_UP_HOLE_SEED, GAVE_UP_LARGE, GAVE_UP_OPEN_HOLE,
+                           GAVE_UP_PREDICATES, GAVE_UP_QUEUE_FULL, GAVE_UP_REGION_SEED,
+                           GAVE_UP_ROUNDS, GAVE_UP_SEGMENT, GAVE_UP_SEGMENT_ROOM,
+                           GAVE_UP_STATUS, GAVE_UP_TWO_THREADS, HEADER, build_stage,
+                           classify_stage, counts_stage, fill_from, floats_stage, insert_stage,
+                           pack_stage, region_state, round_end_stage)
 
 FALLBACK = 1
-# the step that gave up (``counts[1]`` with ``FALLBACK``; tests check it): coordinates that
-# need the predicates for any input, the build (collinear input), duplicate vertices, a bad
-# segment, the refinement extent, growth during segment insertion, a hole seed or a region
-# seed the driver would warn about, an open hole, a job for two parts or too large, a full
-# queue, an internal status, no triangle left, the output on two threads, the size-field
-# rounds run out
-(GAVE_UP_PREDICATES, GAVE_UP_BUILD, GAVE_UP_DUPLICATES, GAVE_UP_SEGMENT, GAVE_UP_EXTENT,
- GAVE_UP_SEGMENT_ROOM, GAVE_UP_HOLE_SEED, GAVE_UP_OPEN_HOLE, GAVE_UP_REGION_SEED, GAVE_UP_LARGE,
- GAVE_UP_QUEUE_FULL, GAVE_UP_STATUS, GAVE_UP_EMPTY, GAVE_UP_TWO_THREADS,
- GAVE_UP_ROUNDS) = range(1, 16)
-HEADER = 12         # the counts that head the int64 buffer of a result (see ``small_mesh``)
 # the seeds of the random streams of the Python driver (segments, seeds and refinement)
 SEEDS = np.array([0x9E3779B97F4A7C15, 0x2545F4914F6CDD1D], dtype=np.uint64)
 
@@ -101,26 +95,6 @@ def _grown_rows(a, size):
     for i in range(min(a.shape[0], size)):
         out[i, 0] = a[i, 0]
         out[i, 1] = a[i, 1]
-    return out
-
-
-@njit(cache=True)
-def _labels_to(labels, keep, nv):
-    """``labels[:keep]`` then the vertices ``keep..nv-1`` as their own labels."""
-    out = np.empty(nv, dtype=np.int32)
-    for i in range(keep):
-        out[i] = labels[i]
-    for i in range(keep, nv):
-        out[i] = i
-    return out
-
-
-@njit(cache=True)
-def _pairs_of(a, b, k):
-    out = np.empty((k, 2), dtype=np.int32)
-    for i in range(k):
-        out[i, 0] = a[i]
-        out[i, 1] = b[i]
     return out
 
 
@@ -188,24 +162,6 @@ def _hull_segments(tv, tn, ntri, labels, n, seg, smark):
 
 
 @njit(cache=True)
-def _seed_ok(pts, tv, tn, tc, ntri, x, y, start, rng):
-    """The slot of a seed at ``(x, y)``, or -1 where ``domain._seed_slot`` would warn."""
-    seeds = np.empty((1, 2), dtype=np.float64)
-    seeds[0, 0] = x
-    seeds[0, 1] = y
-    out_t = np.empty(1, dtype=np.int64)
-    out_z = np.empty(1, dtype=np.int64)
-    locate_seeds_ordinary(pts, tv, tn, ntri, seeds, start, out_t, out_z, rng)
-    t = out_t[0]
-    z = out_z[0]
-    if z == -1 or z == 2 or z == -2:
-        return np.int64(-1)
-    if z >= 10 and tc[4 * t + (z - 10)] >= 0:
-        return np.int64(-1)
-    return t
-
-
-@njit(cache=True)
 def small_mesh(points, seg, smark, vmark, holes, regions, convex_hull, refining, add_hull, snap,
                max_area, max_steiner, fparams, seeds, refine_index, limits, size, slope):
     """The Python driver's result for a small plain call in three buffers ``(counts, ints,
@@ -239,12 +195,22 @@ def small_mesh(points, seg, smark, vmark, holes, regions, convex_hull, refining,
     ``grading - 1`` (-1: no grading)."""
     n = points.shape[0]
     nseg0 = seg.shape[0]
-    # -- triangulate_vertices: the insertion order, the build ----------------------------
+    nreg = regions.shape[0]
+    # -- triangulate_vertices, the segments' validation (``build_stage``); the arrays of the
+    # stages up to the refinement in a few arenas (an allocation costs about a microsecond)
     capv = n + max(16, nseg0 // 16)
-    keys = np.empty(n, dtype=np.uint32)
+    cap = max(2 * capv, 4)
+    nsmax = nseg0 + (n if add_hull else 0)          # (the hull adds at most n segments)
+    nbs = len(BUILD_STATS)
+    nss = len(SEGMENT_STATS)
+    nrs = len(CONFORM_STATS) + RSTATS_SIZE
+    w64 = np.empty(3 * n + nbs + nseg0 + nsmax + nss + 2 + nrs, dtype=np.int64)
+    u32 = np.empty(2 * n, dtype=np.uint32)
+    u64 = np.empty(3, dtype=np.uint64)
+    f64 = np.empty(2 * n + 2 * (capv + (MIN_ROOM if refining else 0)) + 2 + 2 * (2 + nreg))
+    keys = u32[:n]
     bits = brio_keys(points, np.int64(0x5EED), keys)
-    order = radix_argsort(keys, bits, np.empty(n, dtype=np.int64),
-                          np.empty(n, dtype=np.uint32), np.empty(n, dtype=np.int64))
+    order = radix_argsort(keys, bits, w64[:n], u32[n:], w64[n:2 * n])
     if n > RUN_LIMIT:
         run = False
         for i in range(n - RUN_LIMIT):
@@ -253,116 +219,95 @@ def small_mesh(points, seg, smark, vmark, holes, regions, convex_hull, refining,
                 break
         if run:
             refine_runs(points, order, keys)
-    spts = _gather(points, order, np.empty((n, 2), dtype=np.float64))
-    labels = _labels_to(order, n, n)
+    spts = _gather(points, order, f64[:2 * n].reshape((n, 2)))
     if not points_are_ordinary(spts):
         return _fallback(GAVE_UP_PREDICATES)
-    cap = max(2 * capv, 4)
-    tv = np.empty(4 * cap, dtype=np.int32)
-    tn = np.empty(4 * cap, dtype=np.int32)
-    stack = np.empty(n + 8, dtype=np.int32)
-    bstats = np.zeros(len(BUILD_STATS), dtype=np.int64)
-    dup_of = _filled(n, np.int32(-1))
-    status, ntri = triangulate_ordinary(spts, tv, tn, stack, bstats, dup_of)
-    if status != OK:
-        return _fallback(GAVE_UP_BUILD)
-    for i in range(n):
-        if dup_of[i] >= 0:
-            return _fallback(GAVE_UP_DUPLICATES)
-    pts = np.empty((capv, 2), dtype=np.float64)
-    for i in range(n):
-        pts[i, 0] = spts[i, 0]
-        pts[i, 1] = spts[i, 1]
-    tc = _filled(tv.shape[0], np.int32(-1))
-    vt = np.empty(capv, dtype=np.int32)
-    vertex_corners(tv, ntri, np.int64(n), vt)
-    # -- the segments' validation, the extent, the hull's segments ----------------------
-    key = np.empty(nseg0, dtype=np.int64)
-    dup_rows = _filled(n, np.int64(-1))
-    code, _ = check_segments(seg, np.int64(n), dup_rows, key)
-    if code != 0:
-        return _fallback(GAVE_UP_SEGMENT)
-    if refining:
-        x0, x1, y0, y1 = spts[0, 0], spts[0, 0], spts[0, 1], spts[0, 1]
-        for i in range(n):
-            x0 = min(x0, spts[i, 0])
-            x1 = max(x1, spts[i, 0])
-            y0 = min(y0, spts[i, 1])
-            y1 = max(y1, spts[i, 1])
-        extent = max(x1 - x0, y1 - y0)
-        if not (2.0 ** -300 <= extent <= 2.0 ** 300):
-            return _fallback(GAVE_UP_EXTENT)
+    capt = cap
+    # with refinement, the room of its first round without an area bound (``MIN_ROOM``
+    # vertices) is kept after the vertices' and the slots' arrays, which then grow in place
+    capr = capv + MIN_ROOM if refining else capv
+    rt = max(4 * cap, 8 * capr + 64) if refining else 4 * cap
+    i32 = np.empty(2 * n + 3 * rt + capv + capr + 18 * cap + 7 * nsmax + 528, dtype=np.int32)
+    labels = i32[:n]
+    tv_room = i32[n:n + rt]
+    tn_room = i32[n + rt:n + 2 * rt]
+    tc_room = i32[n + 2 * rt:n + 3 * rt]
+    tv = tv_room[:4 * cap]
+    tn = tn_room[:4 * cap]
+    tc = tc_room[:4 * cap]
+    o = n + 3 * rt
+    stack = i32[o:o + capv + 16]
+    dup_of = i32[o + capv + 16:o + capv + 16 + n]
+    o += capv + 16 + n
+    vt_room = i32[o:o + capr]
+    vt = vt_room[:capv]
+    o += capr
+    bstats = w64[2 * n:2 * n + nbs]
+    key = w64[2 * n + nbs:2 * n + nbs + nseg0]
+    o64 = 2 * n + nbs + nseg0
+    dup_rows = w64[o64:o64 + n]
+    o64 += n
+    pts_room = f64[2 * n:2 * n + 2 * capr]
+    pts = pts_room[:2 * capv].reshape((capv, 2))
+    why, ntri = build_stage(spts, order, labels, tv, tn, tc, stack[:n + 8], bstats, dup_of, pts,
+                            vt, seg, dup_rows, key, refining)
+    if why:
+        return _fallback(why)
     if add_hull:
         seg, smark = _hull_segments(tv, tn, ntri, labels, np.int64(n), seg, smark)
     nseg = seg.shape[0]
-    # -- cdt.insert -----------------------------------------------------------------------
+    # -- cdt.insert (``insert_stage``) -------------------------------------------------------
     capw = nseg + 64
-    wa = np.empty(capw, dtype=np.int32)
-    wb = np.empty(capw, dtype=np.int32)
-    ws = np.empty(capw, dtype=np.int32)
-    sa = np.empty(nseg, dtype=np.int32)
-    sb = np.empty(nseg, dtype=np.int32)
+    wa = i32[o:o + capw]
+    wb = i32[o + capw:o + 2 * capw]
+    ws = i32[o + 2 * capw:o + 3 * capw]
+    o += 3 * capw
+    sa = i32[o:o + nseg]
+    sb = i32[o + nseg:o + 2 * nseg]
+    o += 2 * nseg
     _work_items(seg, labels, dup_of, wa, wb, ws, sa, sb)
-    pieces = np.zeros(nseg, dtype=np.int64)
-    bend_v = np.empty(64, dtype=np.int32)
-    bend_s = np.empty(64, dtype=np.int32)
-    rng = np.empty(1, dtype=np.uint64)
-    rng[0] = seeds[0]
-    sstats = np.zeros(len(SEGMENT_STATS), dtype=np.int64)
-    flush = 2.0 ** -180
-    capt = tv.shape[0] // 4
-    scratch = np.empty(16 * (capt + 4), dtype=np.int32)
-    stack = np.empty(capv + 16, dtype=np.int32)
-    kstatus, nv, ntri, nwork, nbend = insert_segments_ordinary(
+    bend_v = i32[o:o + 64]
+    bend_s = i32[o + 64:o + 128]
+    o += 128
+    scratch = i32[o:o + 16 * (capt + 4)]
+    o += 16 * (capt + 4)
+    ends = i32[o:o + 2 * nseg].reshape((nseg, 2))
+    o += 2 * nseg
+    bends = i32[o:o + 128].reshape((64, 2))
+    o += 128
+    pieces = w64[o64:o64 + nseg]
+    o64 += nsmax
+    sstats = w64[o64:o64 + nss]
+    o64 += nss
+    kstatus, nv, ntri, nbend = insert_stage(
         pts, np.int64(n), tv, tn, tc, vt, ntri, wa, wb, ws, np.int64(nseg), bend_v, bend_s,
-        np.int64(0), scratch, stack, rng, sstats, pieces, sa, sb, snap, flush,
-        np.int64(64 * (nseg + n) + 1024))
+        scratch, stack, u64[:1], seeds[0], sstats, pieces, sa, sb, snap, ends, bends)
     if kstatus != OK:
         return _fallback(GAVE_UP_SEGMENT_ROOM)
-    if nv > n:
-        labels = _labels_to(labels, n, nv)
-    bends = _pairs_of(bend_v, bend_s, nbend)
-    ends = _pairs_of(sa, sb, nseg)
-    # -- domain._classify ------------------------------------------------------------------
-    state = np.zeros(ntri, dtype=np.int32)
-    queue = np.empty(ntri, dtype=np.int32)
-    ghost = first_ghost(tv, ntri)
-    if not convex_hull:
-        _flood_plain(tv, tn, tc, ghost, state, np.int64(1), queue)
-    start = np.int64(vt[0] >> 2)
-    if is_ghost(tv, start):
-        start = np.int64(first_real(tv, ntri))
-    rng2 = np.empty(1, dtype=np.uint64)
-    rng2[0] = seeds[1]
-    for i in range(holes.shape[0]):
-        t = _seed_ok(pts, tv, tn, tc, ntri, holes[i, 0], holes[i, 1], start, rng2)
-        if t < 0 or state[t] == 1:
-            return _fallback(GAVE_UP_HOLE_SEED)
-        _, open_boundary = flood(tv, tn, tc, ntri, t, state, np.int64(1), queue)
-        if open_boundary:
-            return _fallback(GAVE_UP_OPEN_HOLE)
-    nreg = regions.shape[0]
-    attr_c = np.zeros(2 + nreg)
-    area_c = _filled(2 + nreg, np.nan)
-    for i in range(nreg):
-        t = _seed_ok(pts, tv, tn, tc, ntri, regions[i, 0], regions[i, 1], start, rng2)
-        if t < 0 or state[t] == 1:
-            return _fallback(GAVE_UP_REGION_SEED)
-        if state[t] >= 2:
-            continue        # (a second seed in a region: the first wins, no warning)
-        flood(tv, tn, tc, ntri, t, state, np.int64(2 + i), queue)
-        attr_c[2 + i] = regions[i, 2]
-        if np.isfinite(regions[i, 3]) and regions[i, 3] > 0:
-            area_c[2 + i] = regions[i, 3]
+    bends = bends[:nbend]
+    # -- domain._classify (``classify_stage``) ---------------------------------------------
+    state = i32[o:o + ntri]
+    queue = i32[o + capt:o + capt + ntri]
+    f = 2 * n + 2 * capr
+    attr_c = f64[f + 2:f + 4 + nreg]
+    area_c = f64[f + 4 + nreg:f + 6 + 2 * nreg]
+    why = classify_stage(pts, tv, tn, tc, vt, ntri, holes, regions, convex_hull, seeds[1],
+                         state, queue, u64[1:2], f64[f:f + 2].reshape((1, 2)),
+                         w64[o64:o64 + 1], w64[o64 + 1:o64 + 2], attr_c, area_c)
+    if why:
+        return _fallback(why)
+    o64 += 2
     # -- refinement (refinement.refine_domain and its size-field rounds; ruppert.refine_mesh)
-    cstats = np.zeros(len(CONFORM_STATS), dtype=np.int64)
-    rstats = np.zeros(RSTATS_SIZE, dtype=np.int64)
+    cstats = w64[o64:o64 + len(CONFORM_STATS)]
+    rstats = w64[o64 + len(CONFORM_STATS):o64 + nrs]
+    for i in range(nrs):
+        w64[o64 + i] = 0
     stopped = False
     nleft = 0
-    left = np.empty(0, dtype=np.int64)
+    left = w64[:0]
     rounds = 0
     floor_left = 0
-    features = np.empty(0)
+    features = f64[:0]
     if refining:
         code_t = state + np.int32(1)
         for t in range(ntri):
@@ -389,6 +334,8 @@ def small_mesh(points, seg, smark, vmark, holes, regions, convex_hull, refining,
                 state_of, static_tab, area_bound, code_t, slots, static, static)
         nv_start = nv
         center_prev = np.zeros(0, dtype=np.bool_)
+        params = _grown(fparams, fparams.shape[0])
+        rng3 = u64[2:3]
         while True:
             rounds += 1
             budget = 10 ** 9 if max_steiner < 0 else max(0, max_steiner - (nv - nv_start))
@@ -405,7 +352,16 @@ def small_mesh(points, seg, smark, vmark, holes, regions, convex_hull, refining,
             if expected >= limits[0] or expected > limits[2]:
                 return _fallback(GAVE_UP_LARGE)      # (two parts, or a large job: the Python driver)
             want = nv + expected
-            if want > capv:
+            if want > capv and want <= capr:        # (in place: the room kept for it)
+                capv = want
+                pts = pts_room[:2 * capv].reshape((capv, 2))
+                vt = vt_room[:capv]
+                tv = tv_room[:8 * capv + 64]
+                tn = tn_room[:8 * capv + 64]
+                lo = tc.shape[0]
+                tc = tc_room[:8 * capv + 64]
+                fill_from(tc, lo, np.int32(-1))
+            elif want > capv:
                 capv = want
                 pts = _grown_rows(pts, capv)
                 vt = _grown(vt, capv)
@@ -416,46 +372,51 @@ def small_mesh(points, seg, smark, vmark, holes, regions, convex_hull, refining,
             qa, qb, nq = _subsegment_queue(tv, tn, tc, ntri, nv, np.int64(capv), center)
             for i in range(center_prev.shape[0]):     # (a later round: refine_center)
                 center[i] = center_prev[i]
-            vseg = _filled(capv, np.int32(-1))
+            # the round's arrays in one arena: the vertices' segments, the codes, the bends,
+            # the queue, the kernel's scratch (the triangles' stamps first)
+            capt = tv.shape[0] // 4
+            nb0 = 64 + 8 * int(math.sqrt(capv))
+            nqent = ENTRY * (2 * capt + 2 * RESERVE)
+            r32 = np.empty(capv + capt + 2 * nb0 + QHEAD_SIZE + nqent + 2 * capt + capv
+                           + max(capv + 16, tv.shape[0]), dtype=np.int32)
+            vseg = r32[:capv]
+            code = r32[capv:capv + capt]
+            o = capv + capt
+            rbend_v = r32[o:o + nb0]
+            rbend_s = r32[o + nb0:o + 2 * nb0]
+            o += 2 * nb0
+            qhead = r32[o:o + QHEAD_SIZE]
+            qent = r32[o + QHEAD_SIZE:o + QHEAD_SIZE + nqent]
+            scratch = r32[o + QHEAD_SIZE + nqent:]
+            for i in range(capv):
+                vseg[i] = -1
             for i in range(bends.shape[0]):
                 vseg[bends[i, 0]] = bends[i, 1]
-            capt = tv.shape[0] // 4
-            code = np.zeros(capt, dtype=np.int32)
-            for t in range(ntri):
-                code[t] = code_t[t]
-            nb0 = 64 + 8 * int(math.sqrt(capv))
-            rbend_v = np.empty(nb0, dtype=np.int32)
-            rbend_s = np.empty(nb0, dtype=np.int32)
+            for t in range(capt):
+                code[t] = code_t[t] if t < ntri else 0
+                scratch[t] = -1                     # (the triangles' stamps)
             rnbend = np.int64(0)
-            round_c = np.zeros(len(CONFORM_STATS), dtype=np.int64)
-            round_r = np.zeros(RSTATS_SIZE, dtype=np.int64)
+            r64 = np.zeros(nrs, dtype=np.int64)
+            round_c = r64[:len(CONFORM_STATS)]
+            round_r = r64[len(CONFORM_STATS):]
             qstats = round_r[R_QUEUE:]
-            qhead = _filled(QHEAD_SIZE, np.int32(-1))     # (queue.new_queue)
-            qhead[BUMP] = 0
-            for i in range(COUNTS, QHEAD_SIZE):
-                qhead[i] = 0
-            qent = np.empty(ENTRY * (2 * capt + 2 * RESERVE), dtype=np.int32)
+            for i in range(QHEAD_SIZE):             # (queue.new_queue)
+                qhead[i] = 0 if i == BUMP or i >= COUNTS else -1
             bound = fparams[0]
             floor2 = fparams[1]
             nh = _initial_queue(pts, tv, tc, center, vseg, ends, ntri, code, area_bound,
                                 bound, floor2, qent, qhead, qstats)
-            stamp = _filled(capt, np.int32(-1))
-            rng3 = np.empty(1, dtype=np.uint64)
             rng3[0] = seeds[1]
-            params = _grown(fparams, fparams.shape[0])
+            for i in range(fparams.shape[0]):
+                params[i] = fparams[i]
             nv0 = nv
             stopped_now = False
             while True:
-                scratch = np.empty(2 * capt + capv + max(capv + 16, tv.shape[0]),
-                                   dtype=np.int32)
-                for t in range(capt):
-                    scratch[t] = stamp[t]
                 params[4] = float(budget - (nv - nv0))
                 status, nv, ntri, nq, rnbend, nh = refine_ordinary(
                     pts, nv, tv, tn, tc, vt, ntri, code, area_bound, qa, qb, nq, center,
                     vseg, ends, rbend_v, rbend_s, rnbend, round_c, round_r, qent, qhead, nh,
                     scratch, rng3, params)
-                stamp = _grown(scratch, capt)
                 if status == OK and qstats[2] > 0:
                     return _fallback(GAVE_UP_QUEUE_FULL)  # (a full queue: the Python driver)
                 if status == OK:
@@ -481,10 +442,16 @@ def small_mesh(points, seg, smark, vmark, holes, regions, convex_hull, refining,
                     tc = _grown_fill(tc, 8 * capv, np.int32(-1))
                     qa = _grown(qa, size_q)
                     qb = _grown(qb, size_q)
+                    old_capt = capt
                     capt = tv.shape[0] // 4
                     vseg = _grown_fill(vseg, capv, np.int32(-1))
                     code = _grown_fill(code, capt, np.int32(0))
-                    stamp = _grown_fill(stamp, capt, np.int32(-1))
+                    # the scratch for the new sizes, with the stamps kept
+                    grown = np.empty(2 * capt + capv + max(capv + 16, tv.shape[0]),
+                                     dtype=np.int32)
+                    for t in range(capt):
+                        grown[t] = scratch[t] if t < old_capt else -1
+                    scratch = grown
                 else:
                     if rnbend + 2 > rbend_v.shape[0]:
                         bsize = 2 * rbend_v.shape[0] + 64
@@ -498,34 +465,23 @@ def small_mesh(points, seg, smark, vmark, holes, regions, convex_hull, refining,
                              2 * nh + 2 * RESERVE)
                 if size_q > qent.shape[0] // ENTRY:
                     qent = _grown(qent, ENTRY * size_q)
-            left = np.empty(ntri, dtype=np.int64)
-            skipped = (round_r[R_OUTSIDE] + round_r[R_BLOCKED] + round_r[R_COINCIDENT]
-                       + qstats[0] + qstats[1])
-            nleft = 0
-            below = np.zeros(3, dtype=np.int64)
-            if stopped_now or skipped or floor2 > 0:
-                nleft = count_bad(pts, tv, tc, center, vseg, ends, ntri, code, area_bound,
-                                  bound, floor2, left, below)
-            floor_left = below[1]           # (the last round's, as refine_domain keeps it)
-            left = _grown(left, nleft)
-            for i in range(cstats.shape[0]):        # (summed over the rounds)
-                cstats[i] += round_c[i]
-            for i in range(rstats.shape[0]):
-                rstats[i] += round_r[i]
-            stopped |= stopped_now
-            # (split_point.record_splits)
-            if nv > nv0:
-                labels = _labels_to(labels, nv0, nv)
+            # (loops here, after the kernel's loop, paid reference counts on every array
+            # at each step: they are in ``round_end_stage``)
+            l64 = np.empty(ntri + 3, dtype=np.int64)
+            left = l64[:ntri]
+            below = l64[ntri:]
+            nb_old = bends.shape[0]
             if rnbend:
-                more = _grown_rows(bends, bends.shape[0] + rnbend)
-                for i in range(rnbend):
-                    more[bends.shape[0] + i, 0] = rbend_v[i]
-                    more[bends.shape[0] + i, 1] = rbend_s[i]
-                bends = more
-                for i in range(rnbend):
-                    pieces[rbend_s[i]] += 1
-            center_prev = _grown(center, nv)
-            code_t = _grown(code, ntri)
+                bends = _grown_rows(bends, nb_old + rnbend)
+            nleft = round_end_stage(pts, tv, tc, center, vseg, ends, ntri, code, area_bound,
+                                    bound, floor2, stopped_now, left, below, round_c, round_r,
+                                    qstats, cstats, rstats, rbend_v, rbend_s, rnbend, bends,
+                                    nb_old, pieces)
+            floor_left = below[1]           # (the last round's, as refine_domain keeps it)
+            left = left[:nleft]
+            stopped |= stopped_now
+            center_prev = center[:nv]
+            code_t = code[:ntri]
             if not sized or stopped_now:
                 break
             # the size field on the refined mesh (refinement._Rounds.retable)
@@ -542,153 +498,58 @@ def small_mesh(points, seg, smark, vmark, holes, regions, convex_hull, refining,
                 return _fallback(GAVE_UP_ROUNDS)          # (the rounds ran out: the driver warns)
             state_of, static_tab, area_bound, code_t = _retabled(
                 state_of, static_tab, area_bound, code_t, slots, static, want_t)
-        # the region state of each slot again (refine_domain's state_of[code])
+        # the region state of each slot again (a loop here paid reference counts on every
+        # array at each step)
         state = np.empty(ntri, dtype=np.int32)
-        for t in range(ntri):
-            c = code_t[t]
-            state[t] = 1 if c == 0 else state_of[c]
-    # -- mesh_assemble._assemble -----------------------------------------------------------
-    newid = np.empty(ntri, dtype=np.int32)
+        region_state(code_t, state_of, ntri, state)
+    # -- mesh_assemble._assemble (``pack_stage``) and the result in three buffers
+    # (``mesh_small.small_triangulate`` cuts them into the public arrays: an array returned
+    # costs about a microsecond, twenty of them most of a small call) -------------------
     if ntri >= limits[1]:
         return _fallback(GAVE_UP_TWO_THREADS)          # (the output on two threads: the Python driver)
-    m, ghosts = _number_half(tv, np.int64(0), ntri, state, newid)
-    if m == 0:
-        return _fallback(GAVE_UP_EMPTY)          # (the Python driver says why)
-    triangles = np.empty((m, 3), dtype=np.int32)
-    neighbors = np.empty((m, 3), dtype=np.int32)
-    edge_segment = np.empty((m, 3), dtype=np.int32)
-    attr = np.empty(m)
-    area = np.empty(m)
     room = 0
     for i in range(nseg):
         room += pieces[i]
-    segments = np.empty((room, 2), dtype=np.int32)
-    local = np.empty(room, dtype=np.int32)
-    marked = np.empty(room, dtype=np.int32)
-    count = np.zeros(nseg, dtype=np.int64)
-    k = _fill_half(tv, tn, tc, np.int64(0), ntri, state, newid, labels, attr_c, area_c,
-                   triangles, neighbors, edge_segment, attr, area, marked, count)
-    total = _first_rows(count, np.zeros(nseg, dtype=np.int64), np.int64(nseg))
-    _place_half(tv, tn, tc, newid, labels, marked, k, count, edge_segment, segments, local)
-    if total != room:
-        segments = _grown_rows(segments, total)
-        local = _grown(local, total)
-    hull = hull_loop(tv, tn, ntri, labels, nv)
-    wide = np.empty((bends.shape[0], 2), dtype=np.int64)
-    for i in range(bends.shape[0]):
-        wide[i, 0] = labels[bends[i, 0]]
-        wide[i, 1] = bends[i, 1]
-    intersections = np.empty((nv - n, 2), dtype=np.int32)
-    for i in range(nv - n):
-        intersections[i, 0] = -1
-        intersections[i, 1] = -1
-    crossing_segments(wide, np.int64(n), intersections)
     nrep = 0
     for i in range(nseg0):
         nrep += pieces[i] == 0
-    # -- the result in three buffers (``mesh_small.small_triangulate`` cuts them into the
-    # public arrays: an array returned costs about a microsecond, twenty of them most of a
-    # small call) --------------------------------------------------------------------------
+    a32 = np.empty(ntri + nv + 4 * room + 2 * (nv - n), dtype=np.int32)
+    newid = a32[:ntri]
+    o = ntri
+    out_labels = a32[o:o + nv]
+    for i in range(nv):
+        out_labels[i] = labels[i] if i < n else i
+    o += nv
+    segments = a32[o:o + 2 * room].reshape((room, 2))
+    local = a32[o + 2 * room:o + 3 * room]
+    marked = a32[o + 3 * room:o + 4 * room]
+    o += 4 * room
+    intersections = a32[o:o + 2 * (nv - n)].reshape((nv - n, 2))
+    m, ghosts = _number_half(tv, np.int64(0), ntri, state, newid)
+    if m == 0:
+        return _fallback(GAVE_UP_EMPTY)          # (the Python driver says why)
+    hull = hull_loop(tv, tn, ntri, out_labels, nv)
     nh = hull.shape[0]
     nb = bends.shape[0]
-    out = np.empty(9 * m + 2 * (total + (nv - n) + nseg + nb) + 2 * total + nh + 2 * nv
-                   + (nv - n) + nrep, dtype=np.int32)
-    o = 0
-    for block in (triangles, neighbors, edge_segment):
-        for i in range(m):
-            for j in range(3):
-                out[o] = block[i, j]
-                o += 1
-    for block in (segments, intersections):             # the pairs: subsegments,
-        for i in range(block.shape[0]):                 # intersections, segments, bends
-            out[o] = block[i, 0]
-            out[o + 1] = block[i, 1]
-            o += 2
-    for i in range(nseg):
-        out[o] = seg[i, 0]
-        out[o + 1] = seg[i, 1]
-        o += 2
-    for i in range(nb):
-        out[o] = wide[i, 0]
-        out[o + 1] = wide[i, 1]
-        o += 2
-    for i in range(total):
-        out[o] = local[i]
-        out[o + total] = smark[local[i]]
-        o += 1
-    o += total
-    for i in range(nh):
-        out[o] = hull[i]
-        o += 1
-    for i in range(nv):                     # vertex markers, the vertex map
-        if i < n:
-            out[o] = vmark[i]
-        else:
-            q = intersections[i - n, 0]
-            out[o] = smark[q] if q >= 0 else 0
-        out[o + nv] = i
-        o += 1
-    o += nv
-    for i in range(n, nv):                  # steiner
-        out[o] = i
-        o += 1
-    for i in range(nseg0):                  # duplicate_segments
-        if pieces[i] == 0:
-            out[o] = i
-            o += 1
-    nstats = bstats.shape[0] + sstats.shape[0] + (refine_index.shape[0] if refining else 0) + 1
-    counts = np.empty(HEADER + nstats + nseg, dtype=np.int64)
-    counts[0] = 0
-    counts[1] = m
-    counts[2] = total
-    counts[3] = nh
-    counts[4] = nv
-    counts[5] = nrep
-    counts[6] = nseg
-    counts[7] = nb
-    counts[8] = nleft
-    counts[9] = stopped
-    counts[10] = nstats
-    counts[11] = features.shape[0]
-    o = HEADER
-    for block in (bstats, sstats):
-        for i in range(block.shape[0]):
-            counts[o] = block[i]
-            o += 1
-    if refining:
-        # refine_stats's values in its order: from [cstats | rstats | 0 | 1 | stopped]
-        nc = cstats.shape[0]
-        nr = rstats.shape[0]
-        for i in range(refine_index.shape[0]):
-            j = refine_index[i]
-            counts[o] = cstats[j] if j < nc else (rstats[j - nc] if j < nc + nr
-                                                   else (0 if j == nc + nr else
-                                                         (rounds if j == nc + nr + 1 else
-                                                          (stopped if j == nc + nr + 2
-                                                           else floor_left))))
-            o += 1
-    counts[o] = ntri - m - ghosts           # triangles_removed
-    o += 1
-    for i in range(nseg):
-        counts[o + i] = pieces[i]
+    a64 = np.empty(2 * nseg + 2 * nb, dtype=np.int64)
+    size_out = (9 * m + 2 * (room + (nv - n) + nseg + nb) + 2 * room + nh + 2 * nv + (nv - n)
+                + nrep)
+    out = np.empty(size_out, dtype=np.int32)
     nf = features.shape[0]
     xy = np.empty(2 * nv + 2 * m + 2 + 3 * nf)
-    for i in range(nv):
-        xy[2 * i] = points[i, 0] if i < n else pts[i, 0]
-        xy[2 * i + 1] = points[i, 1] if i < n else pts[i, 1]
-    for i in range(m):
-        xy[2 * nv + i] = attr[i]
-        xy[2 * nv + m + i] = area[i]
-    xy[2 * nv + 2 * m] = 0.0
-    xy[2 * nv + 2 * m + 1] = 0.0
-    if nleft:
-        t = left[0]
-        a, b, c = tv[4 * t], tv[4 * t + 1], tv[4 * t + 2]
-        xy[2 * nv + 2 * m] = (pts[a, 0] + pts[b, 0] + pts[c, 0]) / 3
-        xy[2 * nv + 2 * m + 1] = (pts[a, 1] + pts[b, 1] + pts[c, 1]) / 3
-    o = 2 * nv + 2 * m + 2
-    for i in range(nf):                     # grading: the input's feature sizes, by point
-        xy[o + 2 * i] = pts[i, 0]
-        xy[o + 2 * i + 1] = pts[i, 1]
-        xy[o + 2 * nf + i] = features[i]
+    total = pack_stage(tv, tn, tc, ntri, state, newid, out_labels, attr_c, area_c, n, nv, m,
+                       room, points, pts, seg, smark, vmark, nseg0, pieces, bends, hull,
+                       out[:3 * m].reshape((m, 3)), out[3 * m:6 * m].reshape((m, 3)),
+                       out[6 * m:9 * m].reshape((m, 3)), xy[2 * nv:2 * nv + m],
+                       xy[2 * nv + m:2 * nv + 2 * m], segments, local, marked,
+                       a64[:nseg], a64[nseg:2 * nseg], a64[2 * nseg:].reshape((nb, 2)),
+                       intersections, out)
+    if total != room:
+        out = _grown(out, size_out - 4 * (room - total))
+    nstats = bstats.shape[0] + sstats.shape[0] + (refine_index.shape[0] if refining else 0) + 1
+    counts = np.empty(HEADER + nstats + nseg, dtype=np.int64)
+    counts_stage(counts, m, total, nh, nv, nrep, nseg, nb, nleft, stopped, nstats, nf, bstats,
+                 sstats, refining, refine_index, cstats, rstats, rounds, floor_left,
+                 ntri - m - ghosts, pieces)
+    floats_stage(xy, points, pts, n, nv, m, tv, left, nleft, features)
     return counts, out, xy

@@ -8,6 +8,10 @@ so that the result is the same array for array.
 Why: on a mesh of a few dozen triangles the kernels do a few microseconds of work, and the
 Python between them (about 150 numpy calls and small allocations of 1-3 us each) cost ten
 times that, where Triangle's whole call takes about 30 us (``benchmarks/bench_small.py``).
+This driver keeps what allocates: a few arenas that its stages' arrays are cut from (an
+allocation costs about a microsecond), the calls that return arrays and the growth of the
+refinement's arrays (helpers in ``small_arrays.py``); its straight-line stages are kernels
+without reference counting in ``small_stages.py``.
 
 Only the plain case is handled here. Anything that the Python driver would warn about,
 raise on, or handle by a path of its own (duplicate vertices, coordinates that need the
@@ -36,6 +40,8 @@ from .kernel import R_QUEUE, RESERVE, RSTATS_SIZE, _initial_queue, refine_ordina
 from .queue import BUMP, COUNTS, ENTRY, QHEAD_SIZE
 from .ruppert import MIN_ROOM, _subsegment_queue
 from .size import area_over_bound, kept_slots, round_bounds, shortest_edges
+from .small_arrays import (_filled, _gathered, _grown, _grown_fill, _grown_rows,
+                           _hull_segments, _retabled)
 # (the steps that give up, by name, for tests: ``small_stages`` defines them)
 from .small_stages import (GAVE_UP_BUILD, GAVE_UP_DUPLICATES, GAVE_UP_EMPTY,  # noqa: F401
                            GAVE_UP_EXTENT, GAVE_UP_HOLE_SEED, GAVE_UP_LARGE, GAVE_UP_OPEN_HOLE,
@@ -57,108 +63,6 @@ def _fallback(why):
     counts[0] = FALLBACK
     counts[1] = why
     return counts, np.empty(0, dtype=np.int32), np.empty(0)
-
-
-# (loops, not slice assignments or numpy's helpers: each of those compiles its own
-# implementation, with the error paths, into the driver; they made half its compile time)
-@njit(cache=True)
-def _filled(size, fill):
-    out = np.empty(size, dtype=type(fill))
-    for i in range(size):
-        out[i] = fill
-    return out
-
-
-@njit(cache=True)
-def _grown(a, size):
-    """``a`` in an array of ``size`` entries (cut to it when shorter)."""
-    out = np.empty(size, dtype=a.dtype)
-    for i in range(min(a.shape[0], size)):
-        out[i] = a[i]
-    return out
-
-
-@njit(cache=True)
-def _grown_fill(a, size, fill):
-    out = np.empty(size, dtype=a.dtype)
-    for i in range(a.shape[0]):
-        out[i] = a[i]
-    for i in range(a.shape[0], size):
-        out[i] = fill
-    return out
-
-
-@njit(cache=True)
-def _grown_rows(a, size):
-    """:func:`_grown` for rows of two."""
-    out = np.empty((size, 2), dtype=a.dtype)
-    for i in range(min(a.shape[0], size)):
-        out[i, 0] = a[i, 0]
-        out[i, 1] = a[i, 1]
-    return out
-
-
-@njit(cache=True)
-def _gathered(table, code, slots):
-    """``table[code[slots]]``."""
-    out = np.empty(slots.shape[0])
-    for i in range(slots.shape[0]):
-        out[i] = table[code[slots[i]]]
-    return out
-
-
-@njit(cache=True)
-def _retabled(state_of, static_tab, bound, code, slots, static, want):
-    """``refinement._Rounds.retable``'s new tables: a code of its own for each triangle of
-    ``slots``, with its old code's region state, its ``static`` bound and its new bound
-    ``want``."""
-    base = bound.shape[0]
-    k = slots.shape[0]
-    state2 = _grown(state_of, base + k)
-    static2 = _grown(static_tab, base + k)
-    bound2 = _grown(bound, base + k)
-    code2 = _grown(code, code.shape[0])
-    for i in range(k):
-        state2[base + i] = state_of[code[slots[i]]]
-        static2[base + i] = static[i]
-        bound2[base + i] = want[i]
-        code2[slots[i]] = base + i
-    return state2, static2, bound2, code2
-
-
-@njit(cache=True)
-def _hull_segments(tv, tn, ntri, labels, n, seg, smark):
-    """``mesh_input._with_hull_segments`` (the hull's edges not among the segments, marker 1,
-    in hull order)."""
-    hull = hull_loop(tv, tn, ntri, labels, n)
-    nh = hull.shape[0]
-    m = max(n, 1)
-    ns = seg.shape[0]
-    have = np.empty(ns, dtype=np.int64)
-    for i in range(ns):
-        have[i] = min(seg[i, 0], seg[i, 1]) * m + max(seg[i, 0], seg[i, 1])
-    out = np.empty((ns + nh, 2), dtype=np.int64)
-    for i in range(ns):
-        out[i, 0] = seg[i, 0]
-        out[i, 1] = seg[i, 1]
-    k = ns
-    for i in range(nh):
-        a = np.int64(hull[i])
-        b = np.int64(hull[(i + 1) % nh])
-        key = min(a, b) * m + max(a, b)
-        new = True
-        for j in range(ns):         # (a small call: few segments)
-            if have[j] == key:
-                new = False
-                break
-        if new:
-            out[k, 0] = a
-            out[k, 1] = b
-            k += 1
-    marks = np.empty(k, dtype=np.int32)
-    for i in range(k):
-        marks[i] = smark[i] if i < ns else 1
-    return _grown_rows(out, k), marks
 
 
 @njit(cache=True)

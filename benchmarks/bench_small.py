@@ -6,8 +6,9 @@ bound (about 23 triangles; Triangle ``pq30Q``); ``cdt`` the same four vertices a
 segments without refinement (Triangle ``pQ``); ``square`` the unit square at ``min_angle=30,
 max_area=0.001`` (``pq30a0.001Q``); ``delaunay`` 20 random points
 (Triangle ``Q``). Prints the median over batches of the mean time per call, ours and
-Triangle's, and their ratio; ``--python-driver`` also times our calls with the one compiled
-call of small calls turned off (``triangulation/mesh_small.py``), in the same rounds.
+Triangle's, and their ratio; ``--python-driver`` also times our calls with the compiled
+calls of small calls turned off (``triangulation/mesh_small.py`` for ``triangulate``,
+``build/small_points.py`` for ``delaunay``), in the same rounds.
 
     python benchmarks/bench_small.py
     python benchmarks/bench_small.py --batches 30 --calls 500 --python-driver
@@ -61,6 +62,7 @@ def main():
                     help="also time ours without the one compiled call of small calls")
     args = ap.parse_args()
     from pydelaunay.triangulation import mesh as mesh_module
+    from pydelaunay.triangulation import points as points_module
     import importlib.util
     have_triangle = importlib.util.find_spec("triangle") is not None
     if not have_triangle:
@@ -78,9 +80,9 @@ def main():
             if have_triangle:
                 b.append(_batch(theirs, args.calls))
             if args.python_driver:
-                mesh_module.SMALL_CALLS = False
+                mesh_module.SMALL_CALLS = points_module.SMALL_CALLS = False
                 c.append(_batch(ours, args.calls))
-                mesh_module.SMALL_CALLS = True
+                mesh_module.SMALL_CALLS = points_module.SMALL_CALLS = True
         ta = statistics.median(a) * 1e6
         line = f"{name:16s} pydelaunay {ta:8.1f} us"
         if c:

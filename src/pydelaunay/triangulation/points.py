@@ -369,14 +369,14 @@ def delaunay(points, algorithm=None, workers=None):
     # a small call several microseconds)
     workers = None if workers is None else _workers(workers)
     pts = as_points(points)
-    if SMALL_CALLS and pts.shape[0] <= SMALL_POINTS and algorithm in (None, "incremental"):
-        tri = _small_incremental(pts)
-        if tri is not None:
-            return tri
     if algorithm is None:
         algorithm = "divide-conquer" if pts.shape[0] >= parallel.PARALLEL_MIN and \
             (workers or _workers(None)) > 1 else "incremental"
         run = _algorithm(algorithm)
+    if SMALL_CALLS and algorithm == "incremental" and pts.shape[0] <= SMALL_POINTS:
+        tri = _small_incremental(pts)
+        if tri is not None:
+            return tri
     if algorithm == "divide-conquer":
         result = parallel.triangulate(pts, workers or _workers(None))
     elif algorithm in ("sweephull", "flip"):

@@ -137,10 +137,11 @@ def small_triangulate(cls, pts, segments, holes, regions, vertex_markers, segmen
         algorithm="constrained", segments=pairs[:k], segment_markers=marks[1],
         segment_origin=marks[0], edge_segment=blocks[2], vertex_markers=vertex_rows[0],
         vertex_attributes=np.empty((n, 0)), triangle_attributes=by_triangle[0],
-        triangle_max_area=by_triangle[1], steiner=ints[o:o + N - n], intersections=pairs[k:k + N - n],
-        duplicate_segments=ints[o + N - n:], holes=hole_pts.copy(), regions=region_rows,
-        convex_hull=bool(convex_hull), fill=None, input_segments=pairs[k + N - n:npairs - nb],
-        bends=pairs[npairs - nb:], _pieces=counts[HEADER + nstats:])
+        triangle_max_area=by_triangle[1], steiner=ints[o:o + N - n],
+        intersections=pairs[k:k + N - n], duplicate_segments=ints[o + N - n:],
+        holes=hole_pts.copy(), regions=region_rows, convex_hull=bool(convex_hull), fill=None,
+        input_segments=pairs[k + N - n:npairs - nb], bends=pairs[npairs - nb:],
+        _pieces=counts[HEADER + nstats:])
     o = 2 * N + 2 * m
     features = None
     if grading is not None:

@@ -308,17 +308,31 @@ def refine_runs(points, order, sorted_keys):
         a = b
 
 
-def insertion_order(points, seed=0x5EED):
+BRIO_SEED = 0x5EED          # the default insertion order's seed
+
+
+@njit(cache=True)
+def brio_order(points, seed, keys, order, k_out, o_out):
+    """:func:`insertion_order` on the caller's scratch (``keys`` and ``k_out`` uint32,
+    ``order`` and ``o_out`` int64, one entry per point): the BRIO keys, their radix
+    argsort, then every run of more than ``RUN_LIMIT`` equal keys sorted again. Returns the
+    permutation (one of ``order`` and ``o_out``); ``keys`` ends sorted."""
+    bits = brio_keys(points, seed, keys)
+    perm = radix_argsort(keys, bits, order, k_out, o_out)
+    # a run longer than RUN_LIMIT has equal keys RUN_LIMIT places apart
+    for i in range(keys.shape[0] - RUN_LIMIT):
+        if keys[RUN_LIMIT + i] == keys[i]:
+            refine_runs(points, perm, keys)
+            break
+    return perm
+
+
+def insertion_order(points, seed=BRIO_SEED):
     """Indices of ``points`` in BRIO/Hilbert order (a permutation, int64).
 
     The arrays are allocated by numpy, which asks for transparent huge pages (fewer page
     faults than numba's allocator on large inputs)."""
     n = points.shape[0]
-    keys = np.empty(n, dtype=np.uint32)
-    bits = brio_keys(points, seed, keys)
-    order = radix_argsort(keys, bits, np.empty(n, dtype=np.int64),
-                          np.empty(n, dtype=np.uint32), np.empty(n, dtype=np.int64))
-    # a run longer than RUN_LIMIT has equal keys RUN_LIMIT places apart (one vector pass)
-    if n > RUN_LIMIT and np.any(keys[RUN_LIMIT:] == keys[:-RUN_LIMIT]):
-        refine_runs(points, order, keys)
-    return order
+    return brio_order(points, np.int64(seed), np.empty(n, dtype=np.uint32),
+                      np.empty(n, dtype=np.int64), np.empty(n, dtype=np.uint32),
+                      np.empty(n, dtype=np.int64))

@@ -17,14 +17,13 @@ from numba import njit
 
 from .incremental import OK, STAT_NAMES, count_real, extract, points_are_ordinary, \
     triangulate_ordinary
-from .order import RUN_LIMIT, _gather, brio_keys, radix_argsort, refine_runs
+from .order import BRIO_SEED, _gather, brio_order
 
 FALLBACK = -1
 # the most points taken by the one compiled call (beyond them the Python between the
 # kernels is a small share of the time, and the Python path allocates its large arrays
 # with numpy, which asks for transparent huge pages)
 SMALL_POINTS = 5_000
-SEED = 0x5EED           # (order.insertion_order's default)
 
 
 @njit(cache=True)
@@ -34,15 +33,9 @@ def small_delaunay(points):
     label) and counters; ``status`` is ``FALLBACK`` (and the arrays empty) where the Python
     path must run."""
     n = points.shape[0]
-    keys = np.empty(n, dtype=np.uint32)
-    bits = brio_keys(points, np.int64(SEED), keys)
-    order = radix_argsort(keys, bits, np.empty(n, dtype=np.int64),
-                          np.empty(n, dtype=np.uint32), np.empty(n, dtype=np.int64))
-    if n > RUN_LIMIT:
-        for i in range(n - RUN_LIMIT):
-            if keys[RUN_LIMIT + i] == keys[i]:
-                refine_runs(points, order, keys)
-                break
+    order = brio_order(points, np.int64(BRIO_SEED), np.empty(n, dtype=np.uint32),
+                       np.empty(n, dtype=np.int64), np.empty(n, dtype=np.uint32),
+                       np.empty(n, dtype=np.int64))
     spts = _gather(points, order, np.empty((n, 2), dtype=np.float64))
     stats = np.zeros(len(STAT_NAMES), dtype=np.int64)
     empty = np.empty((0, 3), dtype=np.int32)

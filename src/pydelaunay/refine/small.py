@@ -27,7 +27,7 @@ import numpy as np
 from numba import njit
 
 from ..build.incremental import OK, points_are_ordinary
-from ..build.order import RUN_LIMIT, _gather, brio_keys, radix_argsort, refine_runs
+from ..build.order import BRIO_SEED, _gather, brio_order
 from ..constrain.cdt import _work_items
 from ..constrain.conform import STAT_NAMES as CONFORM_STATS
 from ..constrain.conform import STACK_FULL, TOO_MANY_STEINER
@@ -112,17 +112,7 @@ def small_mesh(points, seg, smark, vmark, holes, regions, convex_hull, refining,
     u32 = np.empty(2 * n, dtype=np.uint32)
     u64 = np.empty(3, dtype=np.uint64)
     f64 = np.empty(2 * n + 2 * (capv + (MIN_ROOM if refining else 0)) + 2 + 2 * (2 + nreg))
-    keys = u32[:n]
-    bits = brio_keys(points, np.int64(0x5EED), keys)
-    order = radix_argsort(keys, bits, w64[:n], u32[n:], w64[n:2 * n])
-    if n > RUN_LIMIT:
-        run = False
-        for i in range(n - RUN_LIMIT):
-            if keys[RUN_LIMIT + i] == keys[i]:
-                run = True
-                break
-        if run:
-            refine_runs(points, order, keys)
+    order = brio_order(points, np.int64(BRIO_SEED), u32[:n], w64[:n], u32[n:], w64[n:2 * n])
     spts = _gather(points, order, f64[:2 * n].reshape((n, 2)))
     if not points_are_ordinary(spts):
         return _fallback(GAVE_UP_PREDICATES)

@@ -243,6 +243,16 @@ ALGORITHMS = ("incremental", "dag", "bowyer-watson", "divide-conquer", "sweephul
               "lifting", "brute")
 
 
+def _build_stats(counters, triangles, hull):
+    """The default algorithm's ``stats`` from its counters (``STAT_NAMES``) and a built
+    triangulation."""
+    stats = dict(zip(STAT_NAMES, counters.tolist()))
+    # every slot still in use (real and ghost triangles) was created and never destroyed
+    stats["triangles_destroyed"] = stats["triangles_created"] - triangles.shape[0] \
+        - hull.shape[0]
+    return stats
+
+
 def _run_incremental(pts):
     """The default algorithm (``build/incremental.py``) in the common calling convention of
     the build modules: see ``_finish``."""
@@ -250,11 +260,8 @@ def _run_incremental(pts):
     spts = gather_rows(pts, order)
     status, triangles, neighbors, hull, dup_of, counters = triangulate_sorted(
         spts, order.astype(np.int32))
-    stats = {name: int(v) for name, v in zip(STAT_NAMES, counters)}
-    if status == OK:
-        # every slot still in use (real and ghost triangles) was created and never destroyed
-        stats["triangles_destroyed"] = stats["triangles_created"] - triangles.shape[0] \
-            - hull.size
+    stats = _build_stats(counters, triangles, hull) if status == OK else \
+        dict(zip(STAT_NAMES, counters.tolist()))
     dup_rows = np.full(pts.shape[0], -1, dtype=np.int64)
     hits = np.nonzero(dup_of >= 0)[0]
     dup_rows[order[hits]] = order[dup_of[hits]]
@@ -269,9 +276,7 @@ def _small_incremental(pts):
     status, triangles, neighbors, hull, counters = small_delaunay(pts)
     if status != OK:
         return None
-    stats = dict(zip(STAT_NAMES, counters.tolist()))
-    stats["triangles_destroyed"] = stats["triangles_created"] - triangles.shape[0] \
-        - hull.shape[0]
+    stats = _build_stats(counters, triangles, hull)
     # (the hull already starts at its smallest vertex, as _finish turns it)
     return Triangulation(pts, triangles, neighbors, hull,
                          np.arange(pts.shape[0], dtype=np.int32), 2, stats)

@@ -59,7 +59,7 @@ def main():
     ap.add_argument("--batches", type=int, default=20)
     ap.add_argument("--calls", type=int, default=200, help="calls per batch")
     ap.add_argument("--python-driver", action="store_true",
-                    help="also time ours without the one compiled call of small calls")
+                    help="also time ours without the compiled calls of small calls")
     args = ap.parse_args()
     from pydelaunay.triangulation import mesh as mesh_module
     from pydelaunay.triangulation import points as points_module
